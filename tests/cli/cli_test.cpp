@@ -29,19 +29,9 @@ using Q = orient::Quat<double>;
 
 const std::string program = ORIENT_CLI_PATH;
 
-// Under AddressSanitizer each start of the program costs a quarter of a second, and conversion
-// is slower: the sanitizer build runs fewer REP pairs and a shorter stream (the same code).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool sanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-#else
-constexpr bool sanitized = false;
-#endif
+// Under AddressSanitizer each start of the program costs a quarter of a second: the sanitizer
+// build runs fewer cases of the same code (orient::test::sanitized).
+using orient::test::sanitized;
 
 // --- Text ------------------------------------------------------------------------------------
 
@@ -253,28 +243,39 @@ protected:
     std::vector<Q> rotations;
 };
 
-// Every pair of the six plain REPs and four Euler conventions (intrinsic and extrinsic,
-// Tait–Bryan and proper): 100 pairs (64 with sanitizers).
-TEST_F(CliPairs, EveryKindOfPairMatchesTheLibrary) {
-    std::vector<std::string> reps = {"quat",   "quat-wxyz", "matrix",    "matrix4",   "axis-angle",
-                                     "rotvec", "euler:ZYX", "euler:xyz", "euler:ZXZ", "euler:yzy"};
-    if (sanitized) reps.resize(8);
-    for (const std::string& from : reps)
-        for (const std::string& to : reps)
-            check_pair(from, to);
+// All 900 pairs of the 30 REPs (six plain ones and euler: with each of the 24 conventions).
+// Under the sanitizers, where each start of the program costs a quarter of a second, every
+// pair of ten REPs that differ in kind (intrinsic and extrinsic, Tait–Bryan and proper) and
+// each other convention in and out of quat: 140 pairs of the same code.
+std::vector<std::string> all_reps() {
+    std::vector<std::string> reps = {"quat",    "quat-wxyz",  "matrix",
+                                     "matrix4", "axis-angle", "rotvec"};
+    for (const orient::EulerSequence& s : orient::seq::all)
+        reps.push_back("euler:" + s.name());
+    return reps;
 }
 
-// Each of the 24 Euler conventions in and out, against quaternions and matrices. (The 900
-// pairs of all REPs run the same code; process start-up keeps this to the ones that differ.)
-TEST_F(CliPairs, EveryEulerConventionInAndOutMatchesTheLibrary) {
-    for (const orient::EulerSequence& s : orient::seq::all) {
-        const std::string e = "euler:" + s.name();
-        for (const std::string other : {"quat", "matrix"}) {
-            if (sanitized && other == std::string("matrix")) continue;
-            check_pair(e, other);
-            check_pair(other, e);
-        }
+TEST_F(CliPairs, EveryPairOfAllThirtyRepsMatchesTheLibrary) {
+    const std::vector<std::string> reps = all_reps();
+    ASSERT_EQ(reps.size(), 30u);
+    if (!sanitized) {
+        for (const std::string& from : reps)
+            for (const std::string& to : reps)
+                check_pair(from, to);
+        return;
     }
+    const std::vector<std::string> kinds = {"quat",       "quat-wxyz", "matrix",    "matrix4",
+                                            "axis-angle", "rotvec",    "euler:ZYX", "euler:xyz",
+                                            "euler:ZXZ",  "euler:yzy"};
+    for (const std::string& from : kinds)
+        for (const std::string& to : kinds)
+            check_pair(from, to);
+    for (const std::string& e : reps)
+        if (e.starts_with("euler:") && e != "euler:ZYX" && e != "euler:xyz" && e != "euler:ZXZ" &&
+            e != "euler:yzy") {
+            check_pair(e, "quat");
+            check_pair("quat", e);
+        }
 }
 
 // --- Output format ---------------------------------------------------------------------------

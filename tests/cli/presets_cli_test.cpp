@@ -33,18 +33,8 @@ using Q = orient::Quat<double>;
 const std::string program = ORIENT_CLI_PATH;
 
 // Under AddressSanitizer each start of the program costs a quarter of a second: the sanitizer
-// build runs a subset of the preset pairs (the same code).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool sanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-#else
-constexpr bool sanitized = false;
-#endif
+// build runs fewer cases of the same code (orient::test::sanitized).
+using orient::test::sanitized;
 
 constexpr double pi = 3.141592653589793;
 const double r45 = std::sqrt(0.5);

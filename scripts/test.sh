@@ -6,7 +6,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/ensure-packages.sh cmake ninja-build g++ clang libclang-rt-14-dev pkg-config \
     libgtest-dev libgmock-dev libeigen3-dev libglm-dev libboost-dev libbenchmark-dev \
-    libcli11-dev nlohmann-json3-dev
+    libcli11-dev nlohmann-json3-dev chromium
+# The --html viewer is bundled from the npm registry at build time (Node.js and npm; this
+# machine kind has Node.js 20 with npm) and tested in headless Chromium (tests/browser/).
+command -v node >/dev/null || bash scripts/ensure-packages.sh nodejs
+command -v npm >/dev/null || bash scripts/ensure-packages.sh npm
 jobs=$(nproc)
 which=${1:-all}
 

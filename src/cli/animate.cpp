@@ -1,6 +1,7 @@
 // src/cli/animate.cpp: `orient animate`; see animate.hpp, docs/cli.md and docs/scene.md.
 #include "animate.hpp"
 
+#include "html_viewer.hpp"
 #include "number_io.hpp"
 #include "output_target.hpp"
 #include "scene.hpp"
@@ -37,15 +38,20 @@ constexpr const char* animate_help =
     "ping_pong) at n = ceil(period * fps) + 1 evenly spaced wall times (spacing exactly 1/fps\n"
     "when period * fps is whole, else a little less).\n"
     "\n"
-    "Samples: CSV with a header row (the default, to standard output unless --out or --svg is\n"
-    "given), or JSON (--out FILE.json or --format json):\n"
+    "Samples: CSV with a header row (the default, to standard output unless --out, --svg or\n"
+    "--html is given), or JSON (--out FILE.json or --format json):\n"
     "  time,x,y,z,qx,qy,qz,qw[,euler1_A,euler2_B,euler3_C]\n"
     "time in the scene's time unit (seconds), the position in its length unit, the rotation\n"
     "body -> world as a unit quaternion x y z w (signs continuous from sample to sample), and\n"
     "with --euler SEQ (or the scene's output.euler) the three angles of SEQ (radians, or\n"
     "degrees with --degrees), in orient convert's ranges unless output.continuous_euler.\n"
     "--svg FILE: the path from above and from the side with the body axes drawn along it, the\n"
-    "angular speed over time, and Euler angles over time. --html is not implemented yet.\n"
+    "angular speed over time, and Euler angles over time.\n"
+    "--html FILE: one self-contained page (no network; three.js inlined) with an interactive 3D\n"
+    "view of the samples (path, the object and its body axes, play/pause, time slider, orbit),\n"
+    "LERP, SLERP and SQUAD side by side, and Euler-angle against quaternion interpolation (the\n"
+    "lecture's halfway between (0,0,0) and (0,180,0)). Builds without Node.js have no viewer:\n"
+    "there --html is a usage error.\n"
     "\n"
     "A bad scene stops with \"orient: SCENE: JSON.PATH: what is wrong\" (status 1); output\n"
     "files are written whole or not at all.\n"
@@ -54,7 +60,8 @@ constexpr const char* animate_help =
     "Examples:\n"
     "  orient animate examples/scenes/camera_orbit.json --fps 10\n"
     "  orient animate examples/scenes/drone_keys.json --euler ZYX --degrees --out drone.csv\n"
-    "  orient animate examples/scenes/coaster_loop.json --svg coaster.svg\n";
+    "  orient animate examples/scenes/coaster_loop.json --svg coaster.svg\n"
+    "  orient animate examples/scenes/drone_keys.json --html drone.html\n";
 
 /// The format of the samples file: from --format, else the extension of --out (default CSV).
 bool wants_json(const AnimateSettings& s) {
@@ -313,9 +320,10 @@ std::string write_svg(const Scene& scene, const std::vector<Pose<double>>& poses
 }
 
 int run_animate(const AnimateSettings& s) {
-    if (!s.html.empty())
-        throw usage_error("--html is not implemented yet (use --svg FILE for the plots, or --out "
-                          "FILE.json for the samples)");
+    if (!s.html.empty() && !html_viewer_available())
+        throw usage_error("--html: this build of orient has no viewer page (Node.js and npm were "
+                          "not found when it was built: CMake ORIENT_BUILD_VIEWER=OFF); use --svg "
+                          "FILE for the plots, or --out FILE.json for the samples");
     const bool json_out = wants_json(s);
     std::optional<EulerSequence> euler_flag;
     if (!s.euler.empty()) {
@@ -346,8 +354,8 @@ int run_animate(const AnimateSettings& s) {
     const std::size_t n = static_cast<std::size_t>(std::max(frames, 1.0)) + 1;
     const std::vector<Pose<double>> poses = scene.animation.sample_uniform(n);
 
-    const bool samples_out = !s.out.empty() || s.svg.empty();
-    std::optional<OutputTarget> samples_target, svg_target;
+    const bool samples_out = !s.out.empty() || (s.svg.empty() && s.html.empty());
+    std::optional<OutputTarget> samples_target, svg_target, html_target;
     if (samples_out) {
         if (s.out.empty() || s.out == "-")
             samples_target.emplace();
@@ -360,6 +368,12 @@ int run_animate(const AnimateSettings& s) {
         else
             svg_target.emplace(s.svg);
     }
+    if (!s.html.empty()) {
+        if (s.html == "-")
+            html_target.emplace();
+        else
+            html_target.emplace(s.html);
+    }
     if (!s.svg.empty()) {
         const std::vector<Pose<double>> plot =
             n >= 401 ? poses : scene.animation.sample_uniform(401);
@@ -368,6 +382,12 @@ int run_animate(const AnimateSettings& s) {
         const std::string text = write_svg(scene, plot, sequence, o.degrees);
         OutputBuffer out(svg_target->fd());
         out.text(text);
+        out.flush();
+    }
+    if (html_target) {
+        // The page shows the same samples as --out (its time slider runs over them).
+        OutputBuffer out(html_target->fd());
+        write_html_viewer(out, scene, poses, s.precision);
         out.flush();
     }
     if (samples_out) {
@@ -379,6 +399,7 @@ int run_animate(const AnimateSettings& s) {
         out.flush();
     }
     if (svg_target) svg_target->commit();
+    if (html_target) html_target->commit();
     if (samples_target) samples_target->commit();
     return exit_success;
 }
@@ -388,7 +409,8 @@ int run_animate(const AnimateSettings& s) {
 Command add_animate_command(CLI::App& parent) {
     auto s = std::make_shared<AnimateSettings>();
     CLI::App* app = parent.add_subcommand(
-        "animate", "Sample a scene's path animation (JSON, docs/scene.md) as CSV, JSON or SVG");
+        "animate",
+        "Sample a scene's path animation (JSON, docs/scene.md) as CSV, JSON, SVG or HTML");
     app->add_option("SCENE", s->scene, "The scene file (JSON)")->required()->type_name("SCENE");
     app->add_option("--fps", s->fps,
                     "Samples per second of wall time (default: the scene's "
@@ -397,7 +419,7 @@ Command add_animate_command(CLI::App& parent) {
         ->check(CLI::Range(1e-6, 1e6));
     app->add_option("--out", s->out,
                     "Write the samples to FILE.csv or FILE.json (default: CSV on standard "
-                    "output, unless --svg is given)")
+                    "output, unless --svg or --html is given)")
         ->type_name("FILE");
     app->add_option("--format", s->format, "csv or json (default: from --out's extension)")
         ->type_name("FORMAT");
@@ -415,7 +437,10 @@ Command add_animate_command(CLI::App& parent) {
                     "Write plots to FILE.svg: the path from above and from the side with the "
                     "body axes, angular speed and Euler angles over time")
         ->type_name("FILE");
-    app->add_option("--html", s->html, "Not implemented yet (a usage error)")->type_name("FILE");
+    app->add_option("--html", s->html,
+                    "Write FILE.html: an interactive 3D viewer of the samples (one file, no "
+                    "network), with LERP/SLERP/SQUAD and Euler-vs-quaternion comparisons")
+        ->type_name("FILE");
     app->footer(animate_help);
     return Command{app, [s] { return run_animate(*s); }};
 }

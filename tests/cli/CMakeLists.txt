@@ -20,6 +20,9 @@ foreach(name interpolate_cli_test animate_cli_test)
 endforeach()
 find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 target_link_libraries(animate_cli_test PRIVATE nlohmann_json::nlohmann_json)
+# Whether `orient animate --html` has its viewer page in this build (cmake/Viewer.cmake).
+target_compile_definitions(animate_cli_test PRIVATE
+    ORIENT_CLI_HAS_VIEWER=$<BOOL:${ORIENT_BUILD_VIEWER}>)
 
 # The presets as REPs, --from-frame / --to-frame, and `orient conventions` (the same program).
 add_executable(presets_cli_test presets_cli_test.cpp)

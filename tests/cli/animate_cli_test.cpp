@@ -345,7 +345,6 @@ TEST(AnimateCli, UsageErrors) {
         std::string message;
     };
     const std::vector<Case> cases = {
-        {{"animate", scene, "--html", "x.html"}, 2, "orient: --html is not implemented yet"},
         {{"animate", scene, "--out", "x.txt"}, 2, "orient: --out \"x.txt\": name a .csv or .json"},
         {{"animate", scene, "--format", "xml"}, 2, "orient: --format: unknown format \"xml\""},
         {{"animate", scene, "--euler", "XXY"}, 2, "orient: --euler: unknown Euler sequence"},
@@ -360,6 +359,28 @@ TEST(AnimateCli, UsageErrors) {
         EXPECT_EQ(r.err.substr(0, c.message.size()), c.message);
         EXPECT_EQ(r.out, "");
     }
+}
+
+// With the viewer built (Node.js and npm at build time) --html writes the page; without it,
+// --html is a usage error that says why.
+TEST(AnimateCli, HtmlWritesThePageOrSaysThisBuildHasNone) {
+    TempDir dir;
+    RunSpec spec;
+    spec.args = {"animate", scenes + "camera_orbit.json", "--html", dir.file("v.html")};
+    const RunResult r = run_program(program, spec, dir);
+    EXPECT_EQ(r.out, "") << "--html alone writes no samples";
+#if ORIENT_CLI_HAS_VIEWER
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string page = read_file(dir.file("v.html"));
+    EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u) << page.substr(0, 80);
+    EXPECT_NE(page.find("camera_orbit"), std::string::npos) << "the scene's name is in the page";
+    EXPECT_EQ(page.find("<script src="), std::string::npos) << "nothing is loaded from outside";
+#else
+    EXPECT_EQ(r.status, 2) << r.err;
+    const std::string message = "orient: --html: this build of orient has no viewer page";
+    EXPECT_EQ(r.err.substr(0, message.size()), message);
+    EXPECT_EQ(dir.listing().size(), 0u) << "no file written";
+#endif
 }
 
 TEST(AnimateCli, SvgIsWellFormedAndHoldsThePlots) {

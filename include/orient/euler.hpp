@@ -43,9 +43,9 @@ enum class EulerFrame : std::uint8_t {
 class EulerSequence {
 public:
     /// Parses "ZYX" (intrinsic), "zyx" (extrinsic), "YX", "y"... Throws invalid_input naming the
-    /// text when it is empty, longer than three letters, mixes cases, has a letter other than
-    /// x/y/z, or repeats an axis in consecutive places. In a constant expression, bad text is a
-    /// compile error.
+    /// text (control bytes as \xNN) when it is empty, longer than three letters, mixes cases, has a
+    /// letter other than x/y/z, or repeats an axis in consecutive places. In a constant expression,
+    /// bad text is a compile error.
     constexpr explicit EulerSequence(std::string_view text) {
         const auto parsed = try_parse(text);
         if (!parsed) throw invalid_input(error_message(text));
@@ -120,7 +120,19 @@ public:
 private:
     constexpr EulerSequence() = default;
     static std::string error_message(std::string_view text) {
-        return "unknown Euler sequence \"" + std::string(text) +
+        // Control bytes shown as \xNN: a NUL would otherwise end what() in the middle.
+        std::string shown;
+        for (const char ch : text) {
+            const unsigned char c = static_cast<unsigned char>(ch);
+            if (c < 0x20 || c == 0x7f) {
+                shown += "\\x";
+                shown += "0123456789abcdef"[c >> 4];
+                shown += "0123456789abcdef"[c & 15];
+            } else {
+                shown += ch;
+            }
+        }
+        return "unknown Euler sequence \"" + shown +
                "\": expected one to three of the letters X, Y, Z, all uppercase (intrinsic) "
                "or all lowercase (extrinsic), no axis twice in a row, such as \"ZYX\" or \"zxz\"";
     }

@@ -114,10 +114,7 @@ inline T max_abs(const Quat<T>& q) {
 /// |q| without overflow or underflow, for any finite scale. NaN in gives NaN out.
 template<Scalar T>
 inline T stable_norm(const Quat<T>& q) {
-    const T m = max_abs(q);
-    if (detail::squares_are_safe(m)) return norm(q);
-    if (!(m > T(0)) || !is_finite(m)) return m == T(0) ? T(0) : m;
-    return m * norm(q / m);
+    return detail::stable_norm_of(q); // orient/vector.hpp, shared with Vec3
 }
 
 /// True when every component is finite.
@@ -143,10 +140,7 @@ inline Quat<T> inverse(const Quat<T>& q) {
 /// `try_normalize`.
 template<Scalar T>
 inline Quat<T> normalize(const Quat<T>& q) {
-    const T m = max_abs(q);
-    if (detail::squares_are_safe(m)) return q / norm(q);
-    const Quat<T> s = q / m;
-    return s / norm(s);
+    return detail::normalized_of(q); // orient/vector.hpp, shared with Vec3
 }
 
 /// q / |q|, or std::nullopt when q is zero or has a NaN or infinite component.

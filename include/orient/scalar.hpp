@@ -80,31 +80,127 @@ inline bool is_finite(const T& x) {
     return d == d;
 }
 
-/// Wraps an angle into (−π, π]. Exact for angles already in range.
+/// Wraps an angle into (−π, π] (the remainder modulo 2π as rounded in T). Exact for angles
+/// already in range; any finite angle, however large, lands in range (fmod is exact, where
+/// a − 2π·floor(a/2π) loses every digit beyond about 1e7 in float). NaN or ±∞ give NaN.
 template<Scalar T>
 inline T wrap_angle(T a) {
-    using std::floor;
+    using std::fmod;
     const T p = pi<T>();
     if (a > -p && a <= p) return a;
     const T tp = two_pi<T>();
-    a -= tp * floor((a + p) / tp);
-    // floor can land exactly on −π through rounding; map it to +π.
+    a = fmod(a, tp); // exactly a − n·2π, |a| < 2π, the sign of a
     if (a <= -p) a += tp;
     if (a > p) a -= tp;
+    // a − 2π for a just above π can round to −π exactly; −π is +π's alias.
+    if (a <= -p) a = p;
     return a;
 }
 
 namespace detail {
+/// 2^k, exactly, for a built-in floating-point type (k within its normal range), usable in a
+/// constant expression.
+template<class T>
+constexpr T power_of_two(int k) {
+    T r(1), b = k < 0 ? T(0.5) : T(2);
+    for (int n = k < 0 ? -k : k; n > 0; n >>= 1) {
+        if (n & 1) r *= b;
+        if (n > 1) b *= b;
+    }
+    return r;
+}
+
+/// The range [lo, hi] of the largest absolute component m of a vector (at most four components)
+/// whose squares can be summed directly with neither overflow nor a loss of accuracy to
+/// underflow: lo ≥ sqrt(min)/ε, hi ≤ sqrt(max)/4. Built-in types use the powers of two
+/// lo = 2^⌈(min_exponent − 1)/2⌉ / ε and hi = 2^(⌊(max_exponent − 1)/2⌋ − 2), constants with no
+/// run-time initialisation; other types compute the bounds once.
+template<Scalar T>
+struct SafeSquares {
+    static T lo() {
+        if constexpr (std::is_floating_point_v<T>) {
+            using L = std::numeric_limits<T>;
+            constexpr int e = -((1 - L::min_exponent) / 2) + (L::digits - 1);
+            constexpr T v = power_of_two<T>(e);
+            return v;
+        } else {
+            using std::sqrt;
+            static const T v =
+                sqrt(std::numeric_limits<T>::min()) / std::numeric_limits<T>::epsilon();
+            return v;
+        }
+    }
+    static T hi() {
+        if constexpr (std::is_floating_point_v<T>) {
+            using L = std::numeric_limits<T>;
+            constexpr T v = power_of_two<T>((L::max_exponent - 1) / 2 - 2);
+            return v;
+        } else {
+            using std::sqrt;
+            static const T v = sqrt(std::numeric_limits<T>::max()) / T(4);
+            return v;
+        }
+    }
+};
+
 /// True when a vector whose largest absolute component is m can be squared and summed directly
-/// (at most four terms) with neither overflow nor a loss of accuracy to underflow:
-/// sqrt(min)/ε ≤ m ≤ sqrt(max)/4. Outside that range norms rescale first.
+/// (at most four terms): lo ≤ m ≤ hi of SafeSquares. Outside that range norms rescale first.
 template<Scalar T>
 inline bool squares_are_safe(const T& m) {
-    using std::sqrt;
-    static const T lo = sqrt(std::numeric_limits<T>::min()) / std::numeric_limits<T>::epsilon();
-    static const T hi = sqrt(std::numeric_limits<T>::max()) / T(4);
-    return m >= lo && m <= hi;
+    return m >= SafeSquares<T>::lo() && m <= SafeSquares<T>::hi();
 }
+
+/// True when n2, the directly summed squares of a vector of at most four components, lies in
+/// [4·lo², hi²]: then its largest component m (m² ≤ n2 ≤ 4m²) is in [lo, hi], so n2 is accurate
+/// and its square root is the norm. False for NaN and ±∞ (overflowed squares). This is the check
+/// the norms make, after the squares they need anyway.
+template<Scalar T>
+inline bool squared_norm_is_safe(const T& n2) {
+    const T lo = SafeSquares<T>::lo(), hi = SafeSquares<T>::hi();
+    return n2 >= T(4) * (lo * lo) && n2 <= hi * hi;
+}
+
+/// atan2(y, x) for float arguments, computed in double and rounded once to float: within
+/// 0.5 ulp plus about 2^−30 ulp of the exact value (correctly rounded but for near-ties; glibc's
+/// atan2f errs by up to 1.5 ulp), and about twice as fast. The ratio is reduced about the nearest
+/// multiple kπ/16 by one division, r = (n − t·d)/(d + t·n) with t = tan(kπ/16), n ≤ d the two
+/// magnitudes, so |r| ≤ tan(π/32), and atan(r) is its Taylor series to r⁹ (the first term left
+/// out is below 2^−36 relative). Signed zeros as std::atan2 (atan2(±0, −0) = ±π); NaN in gives
+/// NaN out; both arguments infinite give NaN (std::atan2: an odd multiple of π/4).
+inline float atan2_float(float y, float x) {
+    const double ax = x < 0.0f ? -double(x) : double(x), ay = y < 0.0f ? -double(y) : double(y);
+    const bool swap = ay > ax;
+    const double n = swap ? ax : ay, d = swap ? ay : ax; // 0 ≤ n ≤ d
+    // k: the multiple of π/16 nearest atan(n/d), from n/d against tan((2k + 1)π/32).
+    const int k = int(n > 0.09849140335716425 * d) + int(n > 0.30334668360734239 * d) +
+                  int(n > 0.53451113595079160 * d) + int(n > 0.82067879082866033 * d);
+    constexpr double tk[5] = {0.0, 0.19891236737965800691, 0.41421356237309504880,
+                              0.66817863791929891999, 1.0};
+    constexpr double ck[5] = {0.0, 0.19634954084936207740, 0.39269908169872415481,
+                              0.58904862254808623221, 0.78539816339744830962};
+    const double t = tk[k];
+    const double num = k == 0 ? n : n - t * d, den = k == 0 ? d : d + t * n;
+    const double r = den == 0.0 ? num : num / den; // 0/0 → 0 (both zero); NaN stays NaN
+    const double r2 = r * r;
+    const double p = r + r * r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9))));
+    double a = ck[k] + p;                                // atan(n/d) in [0, π/4]
+    if (swap) a = 1.57079632679489661923 - a;            // atan(ay/ax) in [0, π/2]
+    if (std::signbit(x)) a = 3.14159265358979323846 - a; // x < 0 or x = −0
+    return static_cast<float>(std::signbit(y) ? -a : a);
+}
+
+/// atan2(y, x) as orient's conversions take it: atan2_float for float (more accurate than
+/// std::atan2 there, and faster), std::atan2 through ADL for every other scalar.
+template<Scalar T>
+inline T atan2_rounded(const T& y, const T& x) {
+    if constexpr (std::is_same_v<T, float>) {
+        return atan2_float(y, x);
+    } else {
+        using std::atan2;
+        return atan2(y, x);
+    }
+}
+
 } // namespace detail
 
 /// Square of x.

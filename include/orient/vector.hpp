@@ -94,24 +94,50 @@ inline T max_abs(const Vec3<T>& v) {
     return ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
 }
 
+namespace detail {
+/// |v| of a Vec3 or Quat (the one scaling logic both use): sqrt of the directly summed squares
+/// when they are safe (no extra rounding, no max_abs), otherwise the largest component m times the
+/// norm of v/m. 0 for the zero vector, NaN when a component is NaN, +∞ for an infinite one.
+template<class V>
+inline auto stable_norm_of(const V& v) {
+    using std::sqrt;
+    using T = decltype(dot(v, v));
+    const T n2 = dot(v, v);
+    if (squared_norm_is_safe(n2)) return sqrt(n2);
+    if (!(n2 == n2)) return n2; // a NaN component
+    const T m = max_abs(v);
+    if (!(m > T(0))) return T(0);
+    if (!is_finite(m)) return m;
+    const V s = v / m;
+    return m * sqrt(dot(s, s));
+}
+
+/// v / |v| of a Vec3 or Quat, each component divided by the norm (one rounding each), rescaled
+/// first when the squares are not safe. Precondition: v finite and non-zero (NaN components
+/// otherwise).
+template<class V>
+inline V normalized_of(const V& v) {
+    using std::sqrt;
+    using T = decltype(dot(v, v));
+    const T n2 = dot(v, v);
+    if (squared_norm_is_safe(n2)) return v / sqrt(n2);
+    const V s = v / max_abs(v);
+    return s / sqrt(dot(s, s));
+}
+} // namespace detail
+
 /// Euclidean length without overflow or underflow: computed directly when the squares are safe
 /// (no extra rounding), otherwise after scaling by the largest component. Returns 0 for the
 /// zero vector; NaN in gives NaN out.
 template<Scalar T>
 inline T stable_norm(const Vec3<T>& v) {
-    const T m = max_abs(v);
-    if (detail::squares_are_safe(m)) return norm(v);
-    if (!(m > T(0)) || !is_finite(m)) return m == T(0) ? T(0) : m;
-    return m * norm(v / m);
+    return detail::stable_norm_of(v);
 }
 
 /// v / |v|. Precondition: v is non-zero and finite (the result is NaN otherwise); scale-safe.
 template<Scalar T>
 inline Vec3<T> normalized(const Vec3<T>& v) {
-    const T m = max_abs(v);
-    if (detail::squares_are_safe(m)) return v / norm(v);
-    const Vec3<T> s = v / m;
-    return s / norm(s);
+    return detail::normalized_of(v);
 }
 
 /// True when every component is finite.

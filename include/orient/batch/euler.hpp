@@ -6,13 +6,12 @@
 // angles out in the canonical ranges, and at gimbal lock the third angle is 0 (the element's lock
 // flag is set when a `locked` span is given).
 // The sequence is decoded once per call (its axes, frame, permutation sign and the lock
-// threshold tan(τ/2)); the per-element work is the core's own formulas (orient::detail's
-// Bernardes–Viollet parts, middle angle and atan2), so results equal the scalar to_euler and
-// to_quat bit for bit. They need atan2 (or sin and cos) per element, which the compiler does not
-// vectorise without -ffast-math.
-// Three-axis sequences only (invalid_input for one- and two-axis ones: use the scalar to_euler,
-// whose result is a projection). Every array of a call has the same length (invalid_input
-// otherwise).
+// threshold tan(τ/2), orient::detail::gimbal_lock_threshold); the per-element work is the core's
+// own formulas (orient::detail's Bernardes–Viollet parts, middle angle and atan2), so results equal
+// the scalar to_euler and to_quat bit for bit. They need atan2 (or sin and cos) per element, which
+// the compiler does not vectorise without -ffast-math. Three-axis sequences only (invalid_input for
+// one- and two-axis ones: use the scalar to_euler, whose result is a projection). Every array of a
+// call has the same length (invalid_input otherwise).
 #pragma once
 
 #include "../convert/euler.hpp"
@@ -88,10 +87,7 @@ inline std::array<T, 3> euler_of(const Quat<T>& q, const orient::detail::EulerLa
 template<Scalar T>
 inline Quat<T> quat_of(const T& e0, const T& e1, const T& e2, Axis a0, Axis a1, Axis a2,
                        bool intrinsic) {
-    const Quat<T> r0 = rotation_about(a0, e0), r1 = rotation_about(a1, e1),
-                  r2 = rotation_about(a2, e2);
-    const Quat<T> q = intrinsic ? (r0 * r1) * r2 : r2 * (r1 * r0);
-    return canonical(q);
+    return canonical(orient::detail::three_axis_quat(e0, e1, e2, a0, a1, a2, intrinsic));
 }
 
 } // namespace detail
@@ -104,12 +100,11 @@ inline void to_euler(std::type_identity_t<std::span<const Quat<T>>> q, const Eul
                      std::span<std::array<T, 3>> out, std::span<bool> locked = {},
                      std::type_identity_t<T> lock_tolerance = default_gimbal_lock_tolerance<T>(),
                      const parallel& policy = parallel()) {
-    using std::tan;
     detail::check_three_axis("to_euler", s);
     detail::check_sizes("to_euler", q.size(), out.size());
     if (!locked.empty()) detail::check_sizes("to_euler", q.size(), locked.size());
-    const orient::detail::EulerLayout L(s);
-    const T k = tan(lock_tolerance / T(2));
+    const orient::detail::EulerLayout& L = orient::detail::euler_layout(s);
+    const T k = orient::detail::gimbal_lock_threshold(lock_tolerance);
     const Quat<T>* pq = q.data();
     std::array<T, 3>* po = out.data();
     bool* pl = locked.empty() ? nullptr : locked.data();
@@ -128,12 +123,11 @@ inline void to_euler(std::type_identity_t<QuatSoA<const T>> q, const EulerSequen
                      const EulerAnglesSoA<T>& out, std::span<bool> locked = {},
                      std::type_identity_t<T> lock_tolerance = default_gimbal_lock_tolerance<T>(),
                      const parallel& policy = parallel()) {
-    using std::tan;
     detail::check_three_axis("to_euler", s);
     detail::check_sizes("to_euler", q.size(), out.size());
     if (!locked.empty()) detail::check_sizes("to_euler", q.size(), locked.size());
-    const orient::detail::EulerLayout L(s);
-    const T k = tan(lock_tolerance / T(2));
+    const orient::detail::EulerLayout& L = orient::detail::euler_layout(s);
+    const T k = orient::detail::gimbal_lock_threshold(lock_tolerance);
     const T *qx = q.x.data(), *qy = q.y.data(), *qz = q.z.data(), *qw = q.w.data();
     T *o0 = out.first.data(), *o1 = out.second.data(), *o2 = out.third.data();
     bool* pl = locked.empty() ? nullptr : locked.data();

@@ -25,16 +25,15 @@ namespace orient::batch {
 namespace detail {
 
 /// The squared norms the fast path takes: [4·lo², hi²] with lo, hi the bounds of
-/// orient::detail::squares_are_safe, so that every such quaternion's largest component is in
-/// [lo, hi] (m² ≤ |q|² ≤ 4m²) and the direct formula neither overflows nor underflows.
+/// orient::detail::SafeSquares, so that every such quaternion's largest component is in
+/// [lo, hi] (m² ≤ |q|² ≤ 4m²) and the direct formula neither overflows nor underflows: the range
+/// of orient::detail::squared_norm_is_safe, which the scalar normalize checks.
 template<Scalar T>
 struct SafeSquaredNorm {
     T lo, hi;
     SafeSquaredNorm() {
-        using std::sqrt;
-        const T l = sqrt(std::numeric_limits<T>::min()) / epsilon<T>();
-        const T h = sqrt(std::numeric_limits<T>::max()) / T(4);
-        lo = T(4) * l * l;
+        const T l = orient::detail::SafeSquares<T>::lo(), h = orient::detail::SafeSquares<T>::hi();
+        lo = T(4) * (l * l);
         hi = h * h;
     }
     /// False for NaN too.

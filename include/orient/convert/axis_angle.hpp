@@ -49,26 +49,34 @@ inline Quat<T> rotation_z(const T& angle) {
 }
 
 /// Axis and angle of q: unit axis, angle in [0, π] (q is taken with w ≥ 0), angle computed as
-/// 2·atan2(|v|, |w|) and axis as v/|v|, both accurate near 0 and π and for slightly non-unit q.
+/// 2·atan2(|v|, |w|) (float: detail::atan2_float, within 0.5 ulp) and axis as v/|v|, both
+/// accurate near 0 and π and for slightly non-unit q.
 /// The identity (v = 0) returns axis (1, 0, 0), angle 0. Precondition: q finite and non-zero.
 template<Scalar T>
 inline AxisAngle<T> to_axis_angle(const Quat<T>& q) {
-    using std::atan2;
+    // Huge q (|v| overflowing) or tiny: the same rotation from q scaled by its largest component.
+    if (!detail::squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
+        return to_axis_angle(q / max_abs(q));
     const Quat<T> c = canonical(q);
     const Vec3<T> v = c.vec();
     const T s = stable_norm(v);
     if (!(s > T(0))) return AxisAngle<T>{Vec3<T>::unit_x(), T(0)};
-    return AxisAngle<T>{v / s, T(2) * atan2(s, c.w)};
+    // Outside the range of exact squares (|v| subnormal: a turn below 1e-300 rad in double) s is
+    // rounded coarsely and v / s is not unit; normalized() rescales v first.
+    // In range, v·(1/s): one division; the direction of v to one rounding per component.
+    const Vec3<T> axis = detail::squares_are_safe(s) ? v * (T(1) / s) : normalized(v);
+    return AxisAngle<T>{axis, T(2) * detail::atan2_rounded(s, c.w)};
 }
 
 /// The quaternion of a rotation vector r (angle |r|, axis r/|r|), as ±(sin(θ/2)/θ · r, cos(θ/2))
 /// with w ≥ 0, and a series for sin(θ/2)/θ near 0, so tiny rotation vectors are exact
-/// (r = 1e-200 works).
+/// (r = 1e-200 works). Any finite r gives a unit quaternion, even one whose length overflows.
 template<Scalar T>
 inline Quat<T> to_quat(const RotationVector<T>& rv) {
     using std::cos;
     const T theta = stable_norm(rv.v);
-    const T h = theta / T(2);
+    // |r| itself may overflow (components near the largest double) while |r|/2 does not.
+    const T h = is_finite(theta) ? theta / T(2) : stable_norm(rv.v / T(2));
     return canonical(Quat<T>::from_scalar_vector(cos(h), rv.v * (detail::sinc(h) / T(2))));
 }
 
@@ -86,6 +94,10 @@ inline RotationVector<T> to_rotation_vector(const Quat<T>& q) {
         return RotationVector<float>{Vec3<float>{
             static_cast<float>(r.v.x), static_cast<float>(r.v.y), static_cast<float>(r.v.z)}};
     } else {
+        // Tiny q (|q|² underflows, as for subnormal components): 2·atan2(s, w)/s would overflow;
+        // the same rotation from q scaled by its largest component. Huge q the same way.
+        if (!detail::squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
+            return to_rotation_vector(q / max_abs(q));
         const Quat<T> c = canonical(q);
         const Vec3<T> v = c.vec();
         const T s = stable_norm(v);
@@ -102,7 +114,8 @@ inline RotationVector<T> to_rotation_vector(const AxisAngle<T>& aa) {
 }
 
 /// The axis/angle of a rotation vector: axis r/|r|, angle |r| (not reduced: a rotation vector of
-/// length 4 gives angle 4). The zero vector gives axis (1, 0, 0), angle 0.
+/// length 4 gives angle 4). The zero vector gives axis (1, 0, 0), angle 0. Precondition: |r|
+/// finite (for components near the largest double |r| overflows: NaN axis, infinite angle).
 template<Scalar T>
 inline AxisAngle<T> to_axis_angle(const RotationVector<T>& rv) {
     const T theta = stable_norm(rv.v);

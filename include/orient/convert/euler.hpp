@@ -15,13 +15,66 @@
 #include "../euler.hpp"
 #include "axis_angle.hpp"
 
+#include <cmath>
+#include <type_traits>
+
 namespace orient {
 
+namespace detail {
+
+/// The product u0 ⊗ u1 ⊗ u2 of the rotations about coordinate axes b0, b1, b2 (no two consecutive
+/// equal) by angles t0, t1, t2, each (sin(t/2)·e_b, cos(t/2)) as rotation_about makes it,
+/// multiplied as (u0 ⊗ u1) ⊗ u2 with the known zero components of the factors left out: in the
+/// frame (e_a, e_b, e_d) of the first two axes, e_a × e_b = σ e_d, the third axis is e_d
+/// (Tait–Bryan) or e_a (proper Euler).
+template<Scalar T>
+inline Quat<T> axis_rotation_product(Axis b0, const T& t0, Axis b1, const T& t1, Axis b2,
+                                     const T& t2) {
+    using std::cos;
+    using std::sin;
+    const T h0 = t0 / T(2), h1 = t1 / T(2), h2 = t2 / T(2);
+    const T c0 = cos(h0), s0 = sin(h0), c1 = cos(h1), s1 = sin(h1), c2 = cos(h2), s2 = sin(h2);
+    const int a = index(b0), b = index(b1), d = 3 - a - b;
+    const T sigma = (b - a + 3) % 3 == 1 ? T(1) : T(-1);
+    // u0 ⊗ u1 = (c0 c1, s0 c1 e_a + c0 s1 e_b + s0 s1 e_a × e_b).
+    const T pw = c0 * c1, p0 = s0 * c1, p1 = c0 * s1, p2 = sigma * (s0 * s1);
+    T w, v0, v1, v2;
+    if (index(b2) == d) { // ⊗ (c2, s2 e_d): e_a × e_d = −σ e_b, e_b × e_d = σ e_a
+        w = pw * c2 - s2 * p2;
+        v0 = p0 * c2 + sigma * (s2 * p1);
+        v1 = p1 * c2 - sigma * (s2 * p0);
+        v2 = p2 * c2 + s2 * pw;
+    } else { // ⊗ (c2, s2 e_a): e_b × e_a = −σ e_d, e_d × e_a = σ e_b
+        w = pw * c2 - s2 * p0;
+        v0 = p0 * c2 + s2 * pw;
+        v1 = p1 * c2 + sigma * (s2 * p2);
+        v2 = p2 * c2 - sigma * (s2 * p1);
+    }
+    T v[3];
+    v[a] = v0, v[b] = v1, v[d] = v2;
+    return Quat<T>::from_xyzw(v[0], v[1], v[2], w);
+}
+
+/// The quaternion of a three-axis sequence's angles, before the sign rule: R_A(e0) R_B(e1) R_C(e2)
+/// for intrinsic "ABC", R_c(e2) R_b(e1) R_a(e0) for extrinsic "abc".
+template<Scalar T>
+inline Quat<T> three_axis_quat(const T& e0, const T& e1, const T& e2, Axis a0, Axis a1, Axis a2,
+                               bool intrinsic) {
+    return intrinsic ? axis_rotation_product(a0, e0, a1, e1, a2, e2)
+                     : axis_rotation_product(a2, e2, a1, e1, a0, e0);
+}
+
+} // namespace detail
+
 /// The quaternion of Euler angles, w ≥ 0. Every sequence (1 to 3 axes, either frame) is the
-/// product of rotations about coordinate axes in the order the convention states.
+/// product of rotations about coordinate axes in the order the convention states (three axes:
+/// detail::axis_rotation_product, the product with its zero terms left out).
 template<Scalar T>
 inline Quat<T> to_quat(const EulerAngles<T>& e) {
     const EulerSequence& s = e.sequence;
+    if (s.size() == 3)
+        return canonical(detail::three_axis_quat(e[0], e[1], e[2], s.axis(0), s.axis(1), s.axis(2),
+                                                 s.is_intrinsic()));
     Quat<T> q = rotation_about(s.axis(0), e[0]);
     for (int i = 1; i < s.size(); ++i) {
         const Quat<T> r = rotation_about(s.axis(i), e[i]);
@@ -50,7 +103,8 @@ struct EulerLayout {
     int eps;        // +1 when (i, j, k) is a cyclic permutation of (0, 1, 2), −1 otherwise
     bool intrinsic; // the sequence's angles are (t3, m, t1) rather than (t1, m, t3)
 
-    explicit EulerLayout(const EulerSequence& s) {
+    constexpr EulerLayout() : i(0), j(1), k(2), tait(true), eps(1), intrinsic(true) {}
+    constexpr explicit EulerLayout(const EulerSequence& s) {
         const EulerSequence ext = s.is_intrinsic() ? s.with_other_frame() : s;
         i = index(ext.axis(0));
         j = index(ext.axis(1));
@@ -62,23 +116,44 @@ struct EulerLayout {
 
     /// The sequence's angles (letters' order) to (t1, m, t3), and back: an involution.
     template<class T>
-    std::array<T, 3> to_internal(const std::array<T, 3>& a) const {
+    constexpr std::array<T, 3> to_internal(const std::array<T, 3>& a) const {
         std::array<T, 3> t = intrinsic ? std::array<T, 3>{a[2], a[1], a[0]} : a;
         if (tait && eps < 0) t[2] = -t[2];
         return t;
     }
     template<class T>
-    std::array<T, 3> from_internal(std::array<T, 3> t) const {
+    constexpr std::array<T, 3> from_internal(std::array<T, 3> t) const {
         if (tait && eps < 0) t[2] = -t[2];
         return intrinsic ? std::array<T, 3>{t[2], t[1], t[0]} : t;
     }
 };
 
+/// The layouts of the 24 three-axis sequences, decoded at compile time, at
+/// 9·axis(0) + 3·axis(1) + axis(2) + 27·extrinsic (entries with a repeated axis are unused).
+inline constexpr std::array<EulerLayout, 54> euler_layouts = [] {
+    std::array<EulerLayout, 54> t{};
+    for (int f = 0; f < 2; ++f)
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                for (int c = 0; c < 3; ++c)
+                    if (a != b && b != c)
+                        t[static_cast<std::size_t>(9 * a + 3 * b + c + 27 * f)] =
+                            EulerLayout(EulerSequence(
+                                static_cast<Axis>(a), static_cast<Axis>(b), static_cast<Axis>(c),
+                                f ? EulerFrame::extrinsic : EulerFrame::intrinsic));
+    return t;
+}();
+
+/// The layout of a three-axis sequence, from the table. Precondition: s.size() == 3.
+inline const EulerLayout& euler_layout(const EulerSequence& s) {
+    return euler_layouts[static_cast<std::size_t>(9 * index(s.axis(0)) + 3 * index(s.axis(1)) +
+                                                  index(s.axis(2)) + (s.is_extrinsic() ? 27 : 0))];
+}
+
 /// atan2 mapped into (−π, π] (atan2 gives −π for y = −0, x < 0).
 template<Scalar T>
 inline T atan2_half_open(const T& y, const T& x) {
-    using std::atan2;
-    const T a = atan2(y, x);
+    const T a = atan2_rounded(y, x);
     return a <= -pi<T>() ? pi<T>() : a;
 }
 
@@ -118,21 +193,29 @@ inline EulerParts<T> euler_parts(const Quat<T>& q, const EulerLayout& L) {
 /// between rounded norms near the lock.
 template<Scalar T>
 inline T euler_middle(const Quat<T>& q, const EulerParts<T>& p, const EulerLayout& L) {
-    using std::atan2;
-    if (!L.tait) return T(2) * atan2(p.ncd, p.nab);
+    if (!L.tait) return T(2) * atan2_rounded(p.ncd, p.nab);
     const T qv[3] = {q.x, q.y, q.z};
     const T qk = L.eps > 0 ? qv[L.k] : -qv[L.k];
-    return atan2(T(2) * (q.w * qv[L.j] - qv[L.i] * qk), p.nab * p.ncd);
+    return atan2_rounded(T(2) * (q.w * qv[L.j] - qv[L.i] * qk), p.nab * p.ncd);
 }
 
 /// Which limit, if any, the middle angle is within `tolerance` of: internal t2 ≤ τ (low: only
 /// t1 + t3 is determined) or π − t2 ≤ τ (high: only t3 − t1 is).
 enum class EulerLock { none, low, high };
 
+/// The lock test's threshold k = tan(τ/2) for tolerance τ (t2 ≤ τ ⇔ |cd| ≤ k·|ab|). When
+/// (τ/2)² < ε/2, tan(τ/2) = τ/2 (1 + (τ/2)²/3 + …) rounds to τ/2 itself, which is then returned
+/// without calling tan: the default tolerance 2ε is such a case.
 template<Scalar T>
-inline EulerLock euler_lock(const EulerParts<T>& p, const T& tolerance) {
+inline T gimbal_lock_threshold(const T& tolerance) {
     using std::tan;
-    const T k = tan(tolerance / T(2)); // t2 ≤ τ  ⇔  |cd| ≤ tan(τ/2)·|ab|
+    const T h = tolerance / T(2);
+    return h * h < epsilon<T>() / T(2) ? h : tan(h);
+}
+
+/// The lock test with threshold k = gimbal_lock_threshold(τ).
+template<Scalar T>
+inline EulerLock euler_lock(const EulerParts<T>& p, const T& k) {
     if (p.ncd <= k * p.nab) return EulerLock::low;
     if (p.nab <= k * p.ncd) return EulerLock::high;
     return EulerLock::none;
@@ -162,9 +245,9 @@ inline EulerSequence completed_sequence(const EulerSequence& s) {
 template<Scalar T>
 inline EulerResult<T> to_euler_three_axis(const Quat<T>& q, const EulerSequence& s,
                                           const T& lock_tolerance) {
-    const EulerLayout L(s);
+    const EulerLayout& L = euler_layout(s);
     const EulerParts<T> p = euler_parts(q, L);
-    const EulerLock lock = euler_lock(p, lock_tolerance);
+    const EulerLock lock = euler_lock(p, gimbal_lock_threshold(lock_tolerance));
     std::array<T, 3> t{T(0), euler_middle(q, p, L), T(0)};
     // At lock the angle that is the sequence's third (t1 for intrinsic, t3 for extrinsic) is 0
     // and the other outer angle takes the determined sum (low) or difference (high).
@@ -205,11 +288,16 @@ inline EulerResult<T> to_euler_three_axis(const Quat<T>& q, const EulerSequence&
 /// car's forward axis: its heading and pitch are exact), for extrinsic "ab" where q⁻¹ sends the
 /// world axis c.
 ///
-/// Precondition: q finite and non-zero; it need not be unit (the method is scale-invariant).
+/// Precondition: q finite and non-zero; it need not be unit (the method is scale-invariant; huge
+/// or tiny q is rescaled first).
 /// `checked::to_euler` validates untrusted input.
 template<Scalar T>
 inline EulerResult<T> to_euler(const Quat<T>& q, const EulerSequence& s,
                                const T& lock_tolerance = default_gimbal_lock_tolerance<T>()) {
+    // |q|² over- or underflows (|q| beyond about 1e±150 in double): the same rotation from q
+    // scaled by its largest component.
+    if (!detail::squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
+        return to_euler(q / max_abs(q), s, lock_tolerance);
     if (s.size() == 3) return detail::to_euler_three_axis(q, s, lock_tolerance);
     EulerResult<T> r;
     r.angles.sequence = s;
@@ -237,21 +325,27 @@ inline EulerResult<T> to_euler(const Quat<T>& q, const EulerSequence& s,
 /// the angles leave the canonical ranges to stay continuous. `previous.sequence` is ignored (its
 /// angles are read in `s`'s letter order). Three-axis sequences only: for one and two axes the
 /// result is `to_euler` with each angle unwrapped to the nearest 2π multiple of the previous one.
-/// Precondition: q finite and non-zero, previous angles finite.
+/// Precondition: q finite and non-zero, previous angles finite and at most about 1e300 in
+/// magnitude (beyond, their sums overflow).
 template<Scalar T>
 inline EulerResult<T>
 to_euler_nearest(const Quat<T>& q, const EulerSequence& s, const EulerAngles<T>& previous,
                  const T& lock_tolerance = default_gimbal_lock_tolerance<T>()) {
     using detail::unwrap_near;
+    // |q|² over- or underflows (|q| beyond about 1e±150 in double): the same rotation from q
+    // scaled by its largest component.
+    if (!detail::squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
+        return to_euler_nearest(q / max_abs(q), s, previous, lock_tolerance);
     if (s.size() != 3) {
         EulerResult<T> r = to_euler(q, s, lock_tolerance);
         for (int i = 0; i < s.size(); ++i)
             r.angles[i] = unwrap_near(r.angles[i], previous[i]);
         return r;
     }
-    const detail::EulerLayout L(s);
+    const detail::EulerLayout& L = detail::euler_layout(s);
     const detail::EulerParts<T> parts = detail::euler_parts(q, L);
-    const detail::EulerLock lock = detail::euler_lock(parts, lock_tolerance);
+    const detail::EulerLock lock =
+        detail::euler_lock(parts, detail::gimbal_lock_threshold(lock_tolerance));
     const EulerResult<T> base = detail::to_euler_three_axis(q, s, lock_tolerance);
     const std::array<T, 3> t = L.to_internal(base.angles.angles); // (t1, m, t3)
     const std::array<T, 3> p = L.to_internal(previous.angles);

@@ -4,24 +4,107 @@
 // rotate(q, v) does.
 #pragma once
 
+#include "../batch/always_inline.hpp"
+#include "../batch/select.hpp"
 #include "../matrix.hpp"
 #include "../quaternion.hpp"
 
 namespace orient {
+namespace detail {
+
+/// The sign (±1) that `canonical` multiplies q by: −1 when w < 0, or w = 0 and the first non-zero
+/// of x, y, z is negative. Branch-free (selects only), for the branch-free to_quat(Mat3) (the
+/// scalar canonical keeps its branches, which the compiler if-converts where that pays).
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T canonical_sign(const T& x, const T& y, const T& z, const T& w) {
+    const T zero(0);
+    // Named comparisons combined with & and |: no short-circuit, so no branch.
+    const bool wn = w < zero, w0 = w == zero, xn = x < zero, x0 = x == zero, yn = y < zero,
+               y0 = y == zero, zn = z < zero;
+    const bool flip = wn | (w0 & (xn | (x0 & (yn | (y0 & zn)))));
+    return batch::detail::select(flip, T(-1), T(1));
+}
+
+/// The largest-component candidate of a rotation matrix given by its nine elements (row by row),
+/// made canonical: ±4·q_k·q with q_k the largest of q's components and the sign of `canonical`,
+/// so that normalising it gives to_quat's result. Written without branches (all four candidates
+/// are formed and one is selected), so the scalar to_quat and the batch kernels share it: the
+/// choice is the one of Shepperd's method, in this order: w (trace ≥ every diagonal element), x
+/// (m00 ≥ m11, m22), y (m11 ≥ m22), z.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE Quat<T> matrix_quat_candidate(const T& m00, const T& m01, const T& m02,
+                                                         const T& m10, const T& m11, const T& m12,
+                                                         const T& m20, const T& m21, const T& m22) {
+    using batch::detail::select;
+    const T one(1);
+    const T tr = m00 + m11 + m22;
+    const bool t0 = tr >= m00, t1 = tr >= m11, t2 = tr >= m22;
+    const bool a01 = m00 >= m11, a02 = m00 >= m22, a12 = m11 >= m22;
+    const bool c0 = t0 & t1 & t2;
+    const bool c1 = !c0 & a01 & a02;
+    const bool c2 = !c0 & !c1 & a12;
+    const T d21 = m21 - m12, d02 = m02 - m20, d10 = m10 - m01;
+    const T s01 = m01 + m10, s02 = m02 + m20, s12 = m12 + m21;
+    const T dx = one + m00 - m11 - m22, dy = one - m00 + m11 - m22, dz = one - m00 - m11 + m22;
+    T x = s02, y = s12, z = dz, w = d10; // the last case
+    x = select(c2, s01, x), y = select(c2, dy, y), z = select(c2, s12, z), w = select(c2, d02, w);
+    x = select(c1, dx, x), y = select(c1, s01, y), z = select(c1, s02, z), w = select(c1, d21, w);
+    x = select(c0, d21, x), y = select(c0, d02, y), z = select(c0, d10, z);
+    w = select(c0, one + tr, w);
+    const T sign = canonical_sign(x, y, z, w);
+    return Quat<T>::from_xyzw(x * sign, y * sign, z * sign, w * sign);
+}
+
+} // namespace detail
+
+namespace detail {
+
+/// Half-width of the band |n2 − 1| ≤ w in which to_mat3 takes 2/n2 as 2(2 − n2): the neglected
+/// term is 2(n2 − 1)²/n2 ≈ 2·(n2 − 1)², below ε/8 relative, and 2 − n2 is exact (Sterbenz), so
+/// there the factor is even closer to 2/n2 than the rounded division. w = 2^−⌊(p + 3)/2⌋ for p
+/// digits: 2^−13 in float, 2^−28 in double. 0 for non-built-in types (always the division).
+template<Scalar T>
+inline T near_unit_half_width() {
+    if constexpr (std::is_floating_point_v<T>) {
+        constexpr T w = power_of_two<T>(-((std::numeric_limits<T>::digits + 3) / 2));
+        return w;
+    } else {
+        return T(0);
+    }
+}
+
+/// The rotation matrix of q from s = 2/|q|² (the homogeneous form): the products of q's
+/// components are formed first and scaled by s last (m01 = s·(xy − wz), m00 = 1 − s·(yy + zz)),
+/// so that they need not wait for s.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE Mat3<T> quat_matrix_scaled(const Quat<T>& q, const T& s) {
+    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    return Mat3<T>::from_rows(T(1) - s * (yy + zz), s * (xy - wz), s * (xz + wy), //
+                              s * (xy + wz), T(1) - s * (xx + zz), s * (yz - wx), //
+                              s * (xz - wy), s * (yz + wx), T(1) - s * (xx + yy));
+}
+
+} // namespace detail
 
 /// The rotation matrix of q. Accurate for slightly non-unit q too: it uses the homogeneous form
 /// with s = 2/|q|², so the result is the matrix of q/|q| (orthonormal to rounding), not a scaled
-/// or skewed one. Precondition: q ≠ 0 and finite (NaN entries otherwise).
+/// or skewed one. For |q|² within detail::near_unit_half_width of 1 (every unit quaternion to
+/// rounding, and far beyond) s is 2(2 − |q|²), which is 2/|q|² to below ε/8, with no division.
+/// Any scale: huge or tiny q (|q|² over- or underflowing) is rescaled first.
+/// Precondition: q ≠ 0 and finite (NaN entries otherwise).
 template<Scalar T>
 inline Mat3<T> to_mat3(const Quat<T>& q) {
-    const T s = T(2) / squared_norm(q);
-    const T xs = q.x * s, ys = q.y * s, zs = q.z * s;
-    const T xx = q.x * xs, yy = q.y * ys, zz = q.z * zs;
-    const T xy = q.x * ys, xz = q.x * zs, yz = q.y * zs;
-    const T wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
-    return Mat3<T>::from_rows(T(1) - (yy + zz), xy - wz, xz + wy, //
-                              xy + wz, T(1) - (xx + zz), yz - wx, //
-                              xz - wy, yz + wx, T(1) - (xx + yy));
+    using std::abs;
+    const T n2 = squared_norm(q);
+    // |q|² over- or underflowed (|q| beyond about 1e±150 in double): the same rotation from q
+    // scaled by its largest component (then |q|² is in [1, 4]).
+    if (!detail::squared_norm_is_safe(n2) && is_finite(q) && max_abs(q) > T(0))
+        return to_mat3(q / max_abs(q));
+    const T s =
+        abs(n2 - T(1)) <= detail::near_unit_half_width<T>() ? T(2) * (T(2) - n2) : T(2) / n2;
+    return detail::quat_matrix_scaled(q, s);
 }
 
 /// The homogeneous 4×4 matrix of q with zero translation.
@@ -41,23 +124,15 @@ inline Mat4<T> to_mat4(const Quat<T>& q) {
 /// `checked::to_quat` for matrices that are not rotations to rounding.
 template<Scalar T>
 inline Quat<T> to_quat(const Mat3<T>& m) {
-    const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
-    const T tr = m00 + m11 + m22;
-    Quat<T> q;
-    // Each branch holds 4× the quaternion times its largest component.
-    if (tr >= m00 && tr >= m11 && tr >= m22) {
-        q = Quat<T>::from_xyzw(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1), T(1) + tr);
-    } else if (m00 >= m11 && m00 >= m22) {
-        q = Quat<T>::from_xyzw(T(1) + m00 - m11 - m22, m(0, 1) + m(1, 0), m(0, 2) + m(2, 0),
-                               m(2, 1) - m(1, 2));
-    } else if (m11 >= m22) {
-        q = Quat<T>::from_xyzw(m(0, 1) + m(1, 0), T(1) - m00 + m11 - m22, m(1, 2) + m(2, 1),
-                               m(0, 2) - m(2, 0));
-    } else {
-        q = Quat<T>::from_xyzw(m(0, 2) + m(2, 0), m(1, 2) + m(2, 1), T(1) - m00 - m11 + m22,
-                               m(1, 0) - m(0, 1));
-    }
-    return canonical(normalize(q));
+    const Quat<T> v = detail::matrix_quat_candidate(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1),
+                                                    m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+    // |v|² is in [1, 16] for a rotation: normalised by one reciprocal 1/|v| (a common factor, so
+    // the rotation is as accurate as with x/|v|, one rounding per component). Anything else (NaN,
+    // huge or tiny elements) goes through the scale-safe normalize.
+    const T n2 = dot(v, v);
+    using std::sqrt;
+    if (detail::squared_norm_is_safe(n2)) return v * (T(1) / sqrt(n2));
+    return normalize(v);
 }
 
 /// The quaternion of a 4×4 matrix's rotation block. Precondition: the upper-left 3×3 is a

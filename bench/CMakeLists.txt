@@ -20,7 +20,8 @@ find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 option(ORIENT_BENCH_NATIVE "Compile the speed benchmark with -march=native (AVX2 and up)" OFF)
 add_executable(speed speed.cpp speed_quaternion_float.cpp speed_quaternion_double.cpp
-    speed_representation_float.cpp speed_representation_double.cpp speed_track_and_stream.cpp)
+    speed_representation_float.cpp speed_representation_double.cpp speed_track_and_stream.cpp
+    speed_path.cpp)
 target_link_libraries(speed PRIVATE orient::orient orient_project_flags Eigen3::Eigen glm::glm
     benchmark::benchmark Threads::Threads)
 target_compile_definitions(speed PRIVATE GLM_ENABLE_EXPERIMENTAL GLM_FORCE_SILENT_WARNINGS)

@@ -5,6 +5,7 @@
 
 #include <orient/interop/glm.hpp>
 #include <orient/interpolate.hpp>
+#include <orient/track/squad.hpp>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
@@ -73,15 +74,28 @@ Quat<Ref> ref_end(const Quat<Ref>& a, const Quat<Ref>& b, SlerpPath path) {
 /// Reference slerp in 50 digits by another formula than orient's: a ⊗ exp(t·L'), with L the
 /// logarithm of a* ⊗ e and L' = L lengthened by π·extra_turns along its own direction (the body
 /// x axis when L = 0, orient's documented choice).
+/// RefCurve holds a and L' (computed once: the sweeps evaluate one curve at many t); ref_slerp
+/// evaluates a single point.
+struct RefCurve {
+    Quat<Ref> a;
+    Vec3<Ref> v; // L'
+    RefCurve(const Quat<Ref>& a0, const Quat<Ref>& b, SlerpPath path = SlerpPath::shortest,
+             int extra_turns = 0)
+        : a(a0) {
+        const Quat<Ref> e = ref_end(a, b, path);
+        const Quat<Ref> l = log(conjugate(a) * e);
+        const Ref len = norm(l.vec());
+        const Vec3<Ref> dir = len > 0 ? l.vec() / len : Vec3<Ref>::unit_x();
+        v = dir * (len + pi<Ref>() * Ref(extra_turns));
+    }
+    Quat<Ref> at(const Ref& t) const {
+        return a * exp(Quat<Ref>::from_scalar_vector(Ref(0), v * t));
+    }
+};
+
 Quat<Ref> ref_slerp(const Quat<Ref>& a, const Quat<Ref>& b, const Ref& t,
                     SlerpPath path = SlerpPath::shortest, int extra_turns = 0) {
-    const Quat<Ref> e = ref_end(a, b, path);
-    const Quat<Ref> l = log(conjugate(a) * e);
-    Vec3<Ref> v = l.vec();
-    const Ref len = norm(v);
-    const Vec3<Ref> dir = len > 0 ? v / len : Vec3<Ref>::unit_x();
-    v = dir * (len + pi<Ref>() * Ref(extra_turns));
-    return a * exp(Quat<Ref>::from_scalar_vector(Ref(0), v * t));
+    return RefCurve(a, b, path, extra_turns).at(t);
 }
 
 /// The rotation b = a ⊗ (turn by `angle` about `axis`), built in 50 digits and rounded to T.
@@ -126,13 +140,23 @@ Quat<T> expected_end(const Quat<T>& a, const Quat<T>& b, SlerpPath path) {
 
 /// slerp's stated bound, in ε of T: slerp_unit·(1 + θ_near) with θ_near the rotation angle
 /// (radians) between the result and the nearer key, |t| or |1 − t| times the path's whole turn.
+/// The path's whole turn in radians (rotation angle, extra turns included), in 50 digits.
+template<class T>
+double slerp_whole_turn(const Quat<T>& a, const Quat<T>& b, SlerpPath path, int extra_turns) {
+    const Quat<Ref> ea = widen(a), e = ref_end(ea, widen(b), path);
+    const Ref omega = 2 * atan2(norm(ea - e), norm(ea + e));
+    return 2 * static_cast<double>(omega + pi<Ref>() * extra_turns);
+}
+
+template<class T>
+double slerp_tolerance_of_turn(double whole, double t) {
+    return slerp_unit<T>() * (1 + std::min(std::abs(t), std::abs(1 - t)) * whole);
+}
+
 template<class T>
 double slerp_tolerance(const Quat<T>& a, const Quat<T>& b, double t,
                        SlerpPath path = SlerpPath::shortest, int extra_turns = 0) {
-    const Quat<Ref> ea = widen(a), e = ref_end(ea, widen(b), path);
-    const Ref omega = 2 * atan2(norm(ea - e), norm(ea + e));
-    const double whole = 2 * static_cast<double>(omega + pi<Ref>() * extra_turns);
-    return slerp_unit<T>() * (1 + std::min(std::abs(t), std::abs(1 - t)) * whole);
+    return slerp_tolerance_of_turn<T>(slerp_whole_turn(a, b, path, extra_turns), t);
 }
 
 template<class T>
@@ -184,16 +208,19 @@ TYPED_TEST(Interpolate, SlerpRandomPairsMatchReference) {
     for (int i = 0; i < pairs; ++i) {
         const Quat<T> a = rng.next<T>(), b = rng.next<T>();
         for (SlerpPath path : all_paths)
-            for (int k = 0; k <= 1; ++k)
+            for (int k = 0; k <= 1; ++k) {
+                const RefCurve curve(widen(a), widen(b), path, k);
+                const double whole = slerp_whole_turn(a, b, path, k);
                 for (double t : sample_ts) {
                     const Quat<T> q = slerp(a, b, T(t), path, k);
-                    const Quat<Ref> r = ref_slerp(widen(a), widen(b), Ref(t), path, k);
+                    const Quat<Ref> r = curve.at(Ref(t));
                     const double err =
                         static_cast<double>(angle_between(widen(q), r) / Ref(epsilon<T>()));
-                    worst = std::max(worst, err / slerp_tolerance(a, b, t, path, k));
+                    worst = std::max(worst, err / slerp_tolerance_of_turn<T>(whole, t));
                     if (path == SlerpPath::shortest && k == 0 && t >= 0 && t <= 1)
                         worst_unit = std::max(worst_unit, err);
                 }
+            }
     }
     ::testing::Test::RecordProperty("worst_fraction_of_tolerance", shown(worst));
     ::testing::Test::RecordProperty("worst_eps_shortest_t_in_0_1", shown(worst_unit));
@@ -220,12 +247,14 @@ TYPED_TEST(Interpolate, SlerpNearlyEqualKeys) {
                 const Ref delta = angle_between(widen(a), widen(b)); // of the rounded keys
                 for (SlerpPath path : all_paths) {
                     const bool long_way = dot(a, expected_end(a, b, path)) < T(0);
+                    const RefCurve curve(widen(a), widen(b), path);
+                    const double whole = slerp_whole_turn(a, b, path, 0);
                     for (double t : sample_ts) {
                         const Quat<T> q = slerp(a, b, T(t), path);
-                        const Quat<Ref> r = ref_slerp(widen(a), widen(b), Ref(t), path);
+                        const Quat<Ref> r = curve.at(Ref(t));
                         const double err =
                             static_cast<double>(angle_between(widen(q), r) / Ref(epsilon<T>()));
-                        const double tol = slerp_tolerance(a, b, t, path);
+                        const double tol = slerp_tolerance_of_turn<T>(whole, t);
                         if (!long_way) {
                             worst_short = std::max(worst_short, err / tol);
                             EXPECT_LE(err, tol) << "angle " << angle << " t " << t;
@@ -263,22 +292,23 @@ TYPED_TEST(Interpolate, SlerpNearlyOppositeKeys) {
             const Ref delta = pow(Ref(10), Ref(-p));
             const Quat<T> b = turned(a, axis.vec(), pi<Ref>() - delta);
             const Ref exact_dot = dot(widen(a), widen(b));
+            const RefCurve short_way(widen(a), widen(b)),
+                long_way(widen(a), widen(b), SlerpPath::longest);
+            const double whole_short = slerp_whole_turn(a, b, SlerpPath::shortest, 0);
+            const double whole_long = slerp_whole_turn(a, b, SlerpPath::longest, 0);
             for (double t : sample_ts) {
                 const Quat<T> q = slerp(a, b, T(t));
                 const Ref t_ref(t);
                 const double err_short = static_cast<double>(
-                    angle_between(widen(q), ref_slerp(widen(a), widen(b), t_ref)) /
-                    Ref(epsilon<T>()));
-                const double err_long =
-                    static_cast<double>(angle_between(widen(q), ref_slerp(widen(a), widen(b), t_ref,
-                                                                          SlerpPath::longest)) /
-                                        Ref(epsilon<T>()));
+                    angle_between(widen(q), short_way.at(t_ref)) / Ref(epsilon<T>()));
+                const double err_long = static_cast<double>(
+                    angle_between(widen(q), long_way.at(t_ref)) / Ref(epsilon<T>()));
+                const double tol_short = slerp_tolerance_of_turn<T>(whole_short, t);
                 if (abs(exact_dot) > Ref(8 * epsilon<T>())) {
-                    EXPECT_LE(err_short, slerp_tolerance(a, b, t))
-                        << "delta " << delta << " t " << t;
+                    EXPECT_LE(err_short, tol_short) << "delta " << delta << " t " << t;
                 } else {
-                    EXPECT_LE(std::min(err_short / slerp_tolerance(a, b, t),
-                                       err_long / slerp_tolerance(a, b, t, SlerpPath::longest)),
+                    EXPECT_LE(std::min(err_short / tol_short,
+                                       err_long / slerp_tolerance_of_turn<T>(whole_long, t)),
                               1.0)
                         << "delta " << delta << " t " << t;
                 }
@@ -681,6 +711,204 @@ TEST(SquadAngularVelocity, FormulaIsExact) {
             const Vec3<Ref> r =
                 ref_velocity([&](const Ref& s) { return squad(k[1], k[2], s1, s2, s); }, Ref(t));
             EXPECT_LT(static_cast<double>(norm(w - r)), 1e-38);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// squad's angular acceleration
+
+/// d²/dt² of a function of t in 50 digits by the five-point stencil with h = 1e-8: truncation
+/// ~h⁴ ≈ 1e-32 and rounding ~1e-50/h² ≈ 1e-34.
+template<class F>
+auto ref_second_derivative(F f, const Ref& t) {
+    const Ref h("1e-8");
+    return ((f(t + h) + f(t - h)) * Ref(16) - (f(t + 2 * h) + f(t - 2 * h)) - f(t) * Ref(30)) /
+           (12 * h * h);
+}
+
+/// World angular acceleration of a unit-quaternion curve in 50 digits, from the quaternion
+/// itself: ω = 2·vec(q' ⊗ q*) and, since q' ⊗ q'* is real, α = ω' = 2·vec(q'' ⊗ q*).
+template<class F>
+Vec3<Ref> ref_acceleration(F curve, const Ref& t) {
+    const Quat<Ref> dd = ref_second_derivative(curve, t), q = curve(t);
+    return (dd * conjugate(q)).vec() * Ref(2);
+}
+
+/// Four hemisphere-aligned keys, each turned from the one before by an angle drawn from
+/// [lo, hi] radians about a random axis.
+template<class T>
+std::array<Quat<T>, 4> chain_of_keys(RandomQuats& rng, double lo, double hi) {
+    std::array<Quat<T>, 4> k;
+    k[0] = rng.next<T>();
+    for (int j = 1; j < 4; ++j) {
+        k[j] = turned(k[j - 1], rng.next().vec(), Ref(rng.uniform(lo, hi)));
+        if (dot(k[j], k[j - 1]) < T(0)) k[j] = -k[j];
+    }
+    return k;
+}
+
+/// The worst error of squad_angular_acceleration on keys k (segment k[1] → k[2], Shoemake's
+/// control points) in ε of T relative to max(1, |α|), and the worst relative error |Δα|/|α|.
+/// The reference is the five-point derivative (h = 1e-10, error ~1e-40) of the 50-digit
+/// squad_angular_velocity, itself pinned to 50-digit differences of squad by
+/// SquadAngularVelocity.FormulaIsExact: second differences of the quaternion (see
+/// SquadAngularAcceleration.FormulaIsExact) are only good to ~1e-33 times the curve's sixth
+/// derivative, which is not far enough below the ε of cpp_bin_float_quad.
+template<class T>
+std::pair<double, double> squad_acceleration_error(const std::array<Quat<T>, 4>& k) {
+    const Quat<T> s1 = squad_control_point(k[0], k[1], k[2]);
+    const Quat<T> s2 = squad_control_point(k[1], k[2], k[3]);
+    double worst = 0, worst_relative = 0;
+    for (double t : {0.0, 0.15, 0.5, 0.8, 1.0}) {
+        const Vec3<T> a = squad_angular_acceleration(k[1], k[2], s1, s2, T(t));
+        const Vec3<Ref> r = ref_derivative(
+            [&](const Ref& u) {
+                return squad_angular_velocity(widen(k[1]), widen(k[2]), widen(s1), widen(s2), u);
+            },
+            Ref(t));
+        worst = std::max(worst, vec_error_in_eps(a, r));
+        if (norm(r) > 0)
+            worst_relative =
+                std::max(worst_relative, static_cast<double>(norm(widen(a) - r) / norm(r)));
+    }
+    return {worst, worst_relative};
+}
+
+TYPED_TEST(Interpolate, SquadAngularAccelerationRandomKeys) {
+    using T = TypeParam;
+    RandomQuats rng(29);
+    double worst = 0;
+    for (int i = 0; i < orient::test::sweep_count(16); ++i)
+        worst = std::max(worst, squad_acceleration_error(chain_of_keys<T>(rng, 0.2, 1.2)).first);
+    ::testing::Test::RecordProperty("worst_eps", shown(worst));
+    EXPECT_LE(worst, 4 * slerp_bound<T>());
+}
+
+// Keys 1e-8 rad apart: α is of order 1e-8 and must come out without 0/0, to a few ε absolute (the
+// key-to-control-point vectors are differences of unit quaternions rounded to ε, so relative to
+// |α| the error is up to ~ε/1e-8). Identical keys give ω = α = 0 exactly.
+TYPED_TEST(Interpolate, SquadAngularAccelerationNearlyEqualKeys) {
+    using T = TypeParam;
+    RandomQuats rng(30);
+    double worst = 0, worst_relative = 0;
+    for (int i = 0; i < orient::test::sweep_count(8); ++i) {
+        const auto [abs_err, rel_err] = squad_acceleration_error(chain_of_keys<T>(rng, 5e-9, 2e-8));
+        worst = std::max(worst, abs_err);
+        worst_relative = std::max(worst_relative, rel_err);
+    }
+    ::testing::Test::RecordProperty("worst_eps", shown(worst));
+    ::testing::Test::RecordProperty("worst_relative", shown(worst_relative));
+    EXPECT_LE(worst, 2 * slerp_bound<T>());
+    if (epsilon<T>() < T(1e-12)) {
+        EXPECT_LE(worst_relative, 64 * double(epsilon<T>()) / 5e-9);
+    }
+    const Quat<T> q = rng.next<T>();
+    for (double t : {0.0, 0.3, 1.0}) {
+        EXPECT_EQ(squad_angular_acceleration(q, q, q, q, T(t)), Vec3<T>{});
+        EXPECT_EQ(squad_angular_velocity(q, q, q, q, T(t)), Vec3<T>{});
+    }
+}
+
+// Consecutive keys nearly half a turn apart (rotation angles 3.0 … 3.1 rad, a·b ≈ 0.02 … 0.07).
+TYPED_TEST(Interpolate, SquadAngularAccelerationNearlyHalfTurnKeys) {
+    using T = TypeParam;
+    RandomQuats rng(31);
+    double worst = 0;
+    for (int i = 0; i < orient::test::sweep_count(16); ++i)
+        worst = std::max(worst, squad_acceleration_error(chain_of_keys<T>(rng, 3.0, 3.1)).first);
+    ::testing::Test::RecordProperty("worst_eps", shown(worst));
+    EXPECT_LE(worst, 4 * slerp_bound<T>());
+}
+
+// Two derivations agree: track/squad.hpp differentiates the same squad piece in the body frame
+// with the right Jacobians of the exponential map (α_world = R α_body), independently of the
+// world-frame left-Jacobian formula of squad_angular_acceleration.
+TYPED_TEST(Interpolate, SquadAngularAccelerationAgreesWithTrackPiece) {
+    using T = TypeParam;
+    RandomQuats rng(34);
+    for (int i = 0; i < 4; ++i) {
+        const std::array<Quat<T>, 4> k = chain_of_keys<T>(rng, 0.2, 1.2);
+        const Quat<T> s1 = squad_control_point(k[0], k[1], k[2]);
+        const Quat<T> s2 = squad_control_point(k[1], k[2], k[3]);
+        for (double td : {0.1, 0.5, 0.9}) {
+            const T t(td);
+            const auto piece = detail::squad_piece_derivatives(k[1], k[2], s1, s2, t);
+            const Vec3<T> track_alpha = rotate(piece.rotation, piece.body_acceleration);
+            const Vec3<T> alpha = squad_angular_acceleration(k[1], k[2], s1, s2, t);
+            EXPECT_LE(
+                double(norm(alpha - track_alpha) / (std::max(T(1), norm(alpha)) * epsilon<T>())),
+                8 * slerp_bound<T>())
+                << "t " << td;
+        }
+    }
+}
+
+// By hand: keys equally spaced about one axis have control points equal to the keys, squad is
+// slerp, and ω is constant, so α = 0. Unequal spacing about one axis is still a turn about that
+// axis, with the angle φ(t) = β + (γ − β)t + h(t)·(σ(t) − p(t)) where p, σ are the angles of the
+// inner slerps and h = 2t(1 − t): all linear or quadratic in t, so α = φ''·axis with
+// φ'' = −4(σ − p)(t) + 2·h'(t)·(σ − p)', a polynomial evaluated here in T.
+TYPED_TEST(Interpolate, SquadAngularAccelerationByHand) {
+    using T = TypeParam;
+    RandomQuats rng(32);
+    const Quat<T> base = rng.next<T>();
+    const Vec3<T> axis = normalized(rng.next<T>().vec());
+    const Vec3<T> world_axis = rotate(base, axis);
+    const auto key = [&](const T& angle) {
+        using std::cos;
+        using std::sin;
+        return base * Quat<T>::from_scalar_vector(cos(angle / T(2)), axis * sin(angle / T(2)));
+    };
+    const T step(0.4);
+    for (int j = 0; j <= 8; ++j) {
+        const T t = T(j) / T(8);
+        const Quat<T> s1 = squad_control_point(key(T(0)), key(step), key(T(2) * step));
+        const Quat<T> s2 = squad_control_point(key(step), key(T(2) * step), key(T(3) * step));
+        const Vec3<T> a = squad_angular_acceleration(key(step), key(T(2) * step), s1, s2, t);
+        EXPECT_LE(double(norm(a)), 16 * double(epsilon<T>())) << "t " << t;
+    }
+    // Uneven keys at angles 0, 0.3, 0.9, 1.1 about the axis: control angles
+    // σ1 = 0.3 − (0 + 0.9 − 0.6)/4 = 0.225, σ2 = 0.9 − (0.3 + 1.1 − 1.8)/4 = 1.0.
+    const T k0(0), k1(0.3), k2(0.9), k3(1.1);
+    const T c1 = k1 - (k0 + k2 - T(2) * k1) / T(4), c2 = k2 - (k1 + k3 - T(2) * k2) / T(4);
+    const Quat<T> s1 = squad_control_point(key(k0), key(k1), key(k2));
+    const Quat<T> s2 = squad_control_point(key(k1), key(k2), key(k3));
+    EXPECT_SAME_ROTATION(s1, key(c1), 4);
+    for (int j = 0; j <= 8; ++j) {
+        const T t = T(j) / T(8);
+        // σ − p = (c1 − k1) + ((c2 − c1) − (k2 − k1))·t, so with h = 2t − 2t²:
+        // φ'' = h''·(σ − p) + 2h'·(σ − p)' = −4·(σ − p)(t) + 2(2 − 4t)·((c2 − c1) − (k2 − k1)).
+        const T d0 = c1 - k1, d1 = (c2 - c1) - (k2 - k1);
+        const T phi2 = T(-4) * (d0 + d1 * t) + T(2) * (T(2) - T(4) * t) * d1;
+        const Vec3<T> a = squad_angular_acceleration(key(k1), key(k2), s1, s2, t);
+        EXPECT_LE(double(norm(a - world_axis * phi2)), 32 * double(epsilon<T>())) << "t " << t;
+    }
+}
+
+// The analytic formula evaluated in 50 digits against 50-digit second differences of the
+// quaternion (accurate to ~1e-32) and first differences of the analytic velocity (~1e-38):
+// agreement to 1e-28 and 1e-36 shows the formula is right, not only close.
+TEST(SquadAngularAcceleration, FormulaIsExact) {
+    RandomQuats rng(33);
+    for (int i = 0; i < orient::test::sweep_count(8); ++i) {
+        std::array<Quat<Ref>, 4> k;
+        for (auto& q : k)
+            q = widen(rng.next());
+        for (int j = 1; j < 4; ++j)
+            if (dot(k[j], k[j - 1]) < 0) k[j] = -k[j];
+        const Quat<Ref> s1 = squad_control_point(k[0], k[1], k[2]);
+        const Quat<Ref> s2 = squad_control_point(k[1], k[2], k[3]);
+        for (double t : {0.0, 0.3, 0.5, 0.95}) {
+            const Vec3<Ref> a = squad_angular_acceleration(k[1], k[2], s1, s2, Ref(t));
+            const Vec3<Ref> r = ref_acceleration(
+                [&](const Ref& s) { return squad(k[1], k[2], s1, s2, s); }, Ref(t));
+            EXPECT_LT(static_cast<double>(norm(a - r)), 1e-28) << "t " << t;
+            // And against the derivative of the analytic velocity (error ~1e-40).
+            const Vec3<Ref> rw = ref_derivative(
+                [&](const Ref& s) { return squad_angular_velocity(k[1], k[2], s1, s2, s); },
+                Ref(t));
+            EXPECT_LT(static_cast<double>(norm(a - rw)), 1e-36) << "t " << t;
         }
     }
 }

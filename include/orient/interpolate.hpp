@@ -1,5 +1,6 @@
 // orient/interpolate.hpp: interpolation between two rotations: lerp, nlerp, slerp (accurate and
-// fast), squad and its control points, rotate_towards, and the angular velocity of each curve.
+// fast), squad and its control points, rotate_towards, and the angular velocity and acceleration
+// of each curve.
 //
 // Conventions (docs/conventions.md, "Interpolation"):
 // - Quaternions are unit (a precondition, not checked) and q ≡ −q as rotations. Which of b and −b
@@ -8,12 +9,14 @@
 //   `longest` the other sign of `shortest`, so the rotation turns by at least π. At a·b = 0 exactly
 //   (the two rotations differ by exactly π) `shortest` keeps b.
 // - Angular velocity ω is in the **world frame**, in radians per unit of t: dq/dt = ½ (ω, 0) ⊗ q.
-//   The body-frame velocity is rotate(conjugate(q), ω).
+//   The body-frame velocity is rotate(conjugate(q), ω). Angular acceleration α = dω/dt, same
+//   frame, radians per unit of t squared (body frame: rotate(conjugate(q), α)).
 // - t outside [0, 1] extrapolates (the curve continued); no function clamps t.
 #pragma once
 
 #include "error.hpp"
 #include "quaternion.hpp"
+#include "track/exp_map_jacobians.hpp"
 #include "vector.hpp"
 
 #include <type_traits>
@@ -127,9 +130,11 @@ inline Quat<T> lerp(const Quat<T>& a, const Quat<T>& b, const T& t) {
 
 /// Normalised lerp: normalise((1 − t)·a + t·e), e = b or −b as `path` says. A rotation for every
 /// t, on the same great circle as slerp but not at constant angular velocity (it agrees with slerp
-/// at t = 0, ½ and 1). Exact at t = 0 (returns a) and t = 1 (returns e). Precondition: unit a, b.
+/// at t = 0, ½ and 1). Exact at t = 0 (returns a) and t = 1 (returns e). Precondition: unit a, b,
+/// |t| ≤ 1e300 or so (beyond, (1 − t)·a + t·e overflows to NaN).
 /// Throws invalid_input when the blend is the zero quaternion (a = −e at t = ½, possible only for
-/// `as_given` or `longest`): no rotation is defined there.
+/// `as_given` or `longest`; or |t| beyond about 1e16, where 1 − t rounds to −t and equal keys
+/// cancel): no rotation is defined there.
 template<Scalar T>
 inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
                      SlerpPath path = SlerpPath::shortest) {
@@ -142,62 +147,6 @@ inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
                                              " is the zero quaternion: the keys are opposite "
                                              "quaternions (use SlerpPath::shortest or slerp)"));
     return normalize(n);
-}
-
-/// Spherical linear interpolation: the rotation a, turned at constant angular velocity towards b
-/// about a fixed axis, reaching it at t = 1. With e = b or −b as `path` says and Ω ∈ [0, π] the
-/// angle between a and e on the unit sphere (half the rotation angle),
-///   slerp(t) = a ⊗ (a* ⊗ e)^t = cos(tΩ')·a + sin(tΩ')·u,  Ω' = Ω + π·extra_turns,
-/// with u the unit quaternion orthogonal to a towards e. `extra_turns` adds that many full 2π turns
-/// about the same axis (the curve ends at (−1)^extra_turns·e, the same rotation as b).
-///
-/// Exactness: t = 0 returns a and t = 1 returns (−1)^extra_turns·e, bit for bit.
-/// Accuracy, with no switch to lerp for close keys (no `dot > 0.9995` cliff): Ω = 2·atan2(|a − e|,
-/// |a + e|) and the tangents are built from the small one of e ∓ a (detail::great_circle), and
-/// the curve is evaluated from the nearer key (a for t ≤ ½, e beyond), so the error is
-/// 2ε·(1 + θ_near) at most, θ_near the rotation angle in radians between the result and the nearer
-/// key (measured ≤ 1.6ε·(1 + θ_near) for float, double and long double, against a 50-digit
-/// reference in tests/interpolate_test.cpp; ≤ 2.4ε for t ∈ [0, 1] on the shortest path), so
-/// it grows only with the angle turned when extrapolating or with extra turns. float is computed
-/// in double and rounded once (≤ 1.2ε measured). cpp_bin_float_quad: about 4× that (Boost's sin).
-/// Nearly equal keys (angles down to 0) are as accurate as any others. The long way between
-/// nearly equal keys (e ≈ −a) is a nearly full turn about their tiny difference: that axis is
-/// ill-conditioned in the keys (rounding them by ε turns it by ~4ε/δ for keys δ apart); slerp
-/// follows the keys as given, and the angle turned stays accurate to a few ε.
-/// Nearly opposite rotations (a·b ≈ 0, rotation angle ≈ π): `shortest` picks its end by the sign
-/// of the computed a·b; when |a·b| is within rounding of 0 either turn (by π − δ or π + δ) may
-/// come back, and each is accurate. When e = ±a exactly (the same rotation) the axis of the turn is
-/// undefined: the curve stays at a (extra_turns = 0, `shortest`); otherwise it turns about a's
-/// body x axis (orient::log's choice).
-/// Precondition: unit a, b, finite t (a NaN t gives NaN components). Throws invalid_input when
-/// extra_turns < 0.
-template<Scalar T>
-inline Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, const T& t,
-                     SlerpPath path = SlerpPath::shortest, int extra_turns = 0) {
-    using std::cos;
-    using std::sin;
-    detail::check_extra_turns(extra_turns);
-    const Quat<T> e = detail::path_end(a, b, path);
-    if (t == T(0)) return a;
-    const bool odd = extra_turns % 2 != 0;
-    if (t == T(1)) return odd ? -e : e;
-    if constexpr (std::is_same_v<T, float>) {
-        // float is computed in double and rounded once: the rounding of the angle, its sine and
-        // cosine would otherwise cost several ε of float.
-        const auto wide = [](const Quat<float>& q) {
-            return Quat<double>::from_xyzw(q.x, q.y, q.z, q.w);
-        };
-        const Quat<double> r = slerp(wide(a), wide(e), double(t), SlerpPath::as_given, extra_turns);
-        return Quat<float>::from_xyzw(float(r.x), float(r.y), float(r.z), float(r.w));
-    } else {
-        const detail::GreatCircle<T> g = detail::great_circle(a, e);
-        const T arc = g.arc + pi<T>() * T(extra_turns);
-        // From the nearer end, so the angle fed to sin and cos (and its rounding) is smallest.
-        if (t <= T(0.5)) return a * cos(t * arc) + g.u * sin(t * arc);
-        const T s = (t - T(1)) * arc;
-        const Quat<T> q = e * cos(s) + g.v * sin(s);
-        return odd ? -q : q;
-    }
 }
 
 namespace detail {
@@ -217,7 +166,155 @@ inline T slerp_weight_polynomial(const T& t, const T& y) {
         s = T(1) + (t2 - T(i * i)) / T(i * (2 * i + 1)) * y * s;
     return t * s;
 }
+
+/// Eberly's slerp from a to e (a·e ≥ 0, e already chosen) at t: the arc halved at the midpoint
+/// m = (a + e)/|a + e|, then the polynomial weights on a → m or m → e (see slerp_fast).
+template<Scalar T>
+inline Quat<T> slerp_polynomial(const Quat<T>& a, const Quat<T>& e, const T& t) {
+    using std::sqrt;
+    const Quat<T> sum = a + e;
+    const T len = sqrt(dot(sum, sum)); // in [√2, 2]: no overflow, no cancellation
+    const Quat<T> m = sum / len;
+    const T y = len / T(2) - T(1); // cos of the half arc, minus 1: in [cos(π/4) − 1, 0]
+    if (t <= T(0.5)) {
+        const T s = T(2) * t;
+        return a * slerp_weight_polynomial(T(1) - s, y) + m * slerp_weight_polynomial(s, y);
+    }
+    const T s = T(2) * t - T(1);
+    return m * slerp_weight_polynomial(T(1) - s, y) + e * slerp_weight_polynomial(s, y);
+}
+
+/// The part of x orthogonal to the unit p, projected twice (see orthogonal_part; p·p = 1 is
+/// taken as exact: the second pass removes what the first leaves along p, including p's own
+/// rounding from unit).
+template<Scalar T>
+inline Quat<T> orthogonal_part_unit(const Quat<T>& x, const Quat<T>& p) {
+    const Quat<T> once = x - p * dot(p, x);
+    return once - p * dot(p, once);
+}
+
+/// slerp_to_end through great_circle's scaled norms: e = ±a, or differences whose squares would
+/// underflow. Kept out of line: it is rare, and slerp_to_end stays small enough to inline.
+template<Scalar T>
+#if defined(__GNUC__) || defined(__clang__)
+[[gnu::noinline]]
+#endif
+Quat<T>
+slerp_to_end_scaled(const Quat<T>& a, const Quat<T>& e, const T& t, int extra_turns) {
+    using std::cos;
+    using std::sin;
+    const GreatCircle<T> g = great_circle(a, e);
+    const T arc = g.arc + pi<T>() * T(extra_turns);
+    if (t <= T(0.5)) return a * cos(t * arc) + g.u * sin(t * arc);
+    const T phi = (t - T(1)) * arc;
+    const Quat<T> q = e * cos(phi) + g.v * sin(phi);
+    return extra_turns % 2 != 0 ? -q : q;
+}
+
+/// slerp from a to e (e already chosen by the path; t ≠ 0, 1; extra_turns ≥ 0), evaluated from
+/// the nearer end: the accurate formula of slerp (its comment). The common case (e ≠ ±a within
+/// the range of plain squares) takes plain square roots of the sums of squares and builds only
+/// the one tangent it needs; e = ±a, or differences so small that their squares would underflow,
+/// go through detail::great_circle's scaled norms and its choice of axis.
+template<Scalar T>
+inline Quat<T> slerp_to_end(const Quat<T>& a, const Quat<T>& e, const T& t, int extra_turns) {
+    using std::atan;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const bool odd = extra_turns % 2 != 0;
+    const Quat<T> diff = e - a, sum = e + a;
+    const T d2 = dot(diff, diff), s2 = dot(sum, sum);
+    if (squared_norm_is_safe(d2) && squared_norm_is_safe(s2)) {
+        // |e − a| = 2 sin(Ω/2) and |e + a| = 2 cos(Ω/2): the half arc is atan of their ratio,
+        // the smaller over the larger (in [0, 1], where atan damps relative errors), or π/2
+        // minus that.
+        const bool use_diff = d2 <= s2;
+        const T small_half = atan(sqrt(use_diff ? d2 / s2 : s2 / d2));
+        const T half = use_diff ? small_half : half_pi<T>() - small_half;
+        const T arc = T(2) * half + pi<T>() * T(extra_turns);
+        // The tangent at a is ∝ e − (a·e)·a, the part of e ∓ a orthogonal to a; the tangent at e
+        // onwards is ∝ (a·e)·e − a, the part of e − a (of −(e + a)) orthogonal to e. From the
+        // smaller of e ∓ a, whose components are computed nearly exactly.
+        const Quat<T>& x = use_diff ? diff : sum;
+        if (t <= T(0.5)) {
+            const Quat<T> u = orthogonal_part_unit(x, a);
+            const T n2 = dot(u, u);
+            if (squared_norm_is_safe(n2)) {
+                const T phi = t * arc;
+                return a * cos(phi) + u * (sin(phi) / sqrt(n2));
+            }
+        } else {
+            const Quat<T> v = use_diff ? orthogonal_part_unit(x, e) : -orthogonal_part_unit(x, e);
+            const T n2 = dot(v, v);
+            if (squared_norm_is_safe(n2)) {
+                const T phi = (t - T(1)) * arc;
+                const Quat<T> q = e * cos(phi) + v * (sin(phi) / sqrt(n2));
+                return odd ? -q : q;
+            }
+        }
+    }
+    return slerp_to_end_scaled(a, e, t, extra_turns);
+}
 } // namespace detail
+
+/// Spherical linear interpolation: the rotation a, turned at constant angular velocity towards b
+/// about a fixed axis, reaching it at t = 1. With e = b or −b as `path` says and Ω ∈ [0, π] the
+/// angle between a and e on the unit sphere (half the rotation angle),
+///   slerp(t) = a ⊗ (a* ⊗ e)^t = cos(tΩ')·a + sin(tΩ')·u,  Ω' = Ω + π·extra_turns,
+/// with u the unit quaternion orthogonal to a towards e. `extra_turns` adds that many full 2π turns
+/// about the same axis (the curve ends at (−1)^extra_turns·e, the same rotation as b).
+///
+/// Exactness: t = 0 returns a and t = 1 returns (−1)^extra_turns·e, bit for bit.
+/// Accuracy, with no switch to lerp for close keys (no `dot > 0.9995` cliff): the half arc Ω/2 is
+/// atan of the ratio of |a − e| = 2 sin(Ω/2) and |a + e| = 2 cos(Ω/2), the smaller over the
+/// larger (an argument in [0, 1], where atan damps relative errors; π/2 minus it when |a − e| is
+/// the larger, as for atan2, whose extra cost is avoided), the tangent is built
+/// from the small one of e ∓ a (its components are computed nearly exactly), and the curve is
+/// evaluated from the nearer key (a for t ≤ ½, e beyond), so the error is 2ε·(1 + θ_near) at
+/// most, θ_near the rotation angle in radians between the result and the nearer key (measured
+/// ≤ 1.6ε·(1 + θ_near) for float, double and long double, against a 50-digit reference in
+/// tests/interpolate_test.cpp; ≤ 2.3ε for t ∈ [0, 1] on the shortest path), so it grows only
+/// with the angle turned when extrapolating or with extra turns. cpp_bin_float_quad: about 4×
+/// that (Boost's sin). float is computed in double and rounded once (≤ 1.4ε measured): on a path
+/// of at most a half turn with t in (0, 1) and no extra turns by Eberly's polynomial (the weights
+/// of slerp_fast, error ≤ 6e-10 rad, below ε/200 of float), otherwise as above.
+/// Speed: one atan, one sin/cos pair, two square roots (double); no trigonometric function for
+/// float in the common case (bench/speed: `slerp/<library>/<scalar>/<N>`).
+/// Nearly equal keys (angles down to 0) are as accurate as any others. The long way between
+/// nearly equal keys (e ≈ −a) is a nearly full turn about their tiny difference: that axis is
+/// ill-conditioned in the keys (rounding them by ε turns it by ~4ε/δ for keys δ apart); slerp
+/// follows the keys as given, and the angle turned stays accurate to a few ε.
+/// Nearly opposite rotations (a·b ≈ 0, rotation angle ≈ π): `shortest` picks its end by the sign
+/// of the computed a·b; when |a·b| is within rounding of 0 either turn (by π − δ or π + δ) may
+/// come back, and each is accurate. When e = ±a exactly (the same rotation) the axis of the turn is
+/// undefined: the curve stays at a (extra_turns = 0, `shortest`); otherwise it turns about a's
+/// body x axis (orient::log's choice).
+/// Precondition: unit a, b, finite t with t·Ω' finite (|t| ≤ 1e300 or so; a NaN t, or t·Ω'
+/// overflowing, gives NaN components). Throws invalid_input when extra_turns < 0.
+template<Scalar T>
+inline Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, const T& t,
+                     SlerpPath path = SlerpPath::shortest, int extra_turns = 0) {
+    detail::check_extra_turns(extra_turns);
+    const Quat<T> e = detail::path_end(a, b, path);
+    if (t == T(0)) return a;
+    if (t == T(1)) return extra_turns % 2 != 0 ? -e : e;
+    if constexpr (std::is_same_v<T, float>) {
+        // float is computed in double and rounded once: the rounding of the angle, its sine and
+        // cosine would otherwise cost several ε of float. Within [0, 1] on a path of at most a
+        // half turn, Eberly's polynomial in double (error ≤ 6e-10 rad, ε/200 of float) replaces
+        // the trigonometric functions.
+        const Quat<double> wa = Quat<double>::from_xyzw(a.x, a.y, a.z, a.w);
+        const Quat<double> we = Quat<double>::from_xyzw(e.x, e.y, e.z, e.w);
+        const double td = t;
+        const Quat<double> r = extra_turns == 0 && td > 0 && td < 1 && dot(wa, we) >= 0
+                                   ? detail::slerp_polynomial(wa, we, td)
+                                   : detail::slerp_to_end(wa, we, td, extra_turns);
+        return Quat<float>::from_xyzw(float(r.x), float(r.y), float(r.z), float(r.w));
+    } else {
+        return detail::slerp_to_end(a, e, t, extra_turns);
+    }
+}
 
 /// Fast slerp, shortest path, with no trigonometric function: Eberly's polynomial estimate of the
 /// slerp weights ("A Fast and Accurate Algorithm for Computing SLERP", 2011, and its 2018 revision
@@ -237,20 +334,7 @@ inline T slerp_weight_polynomial(const T& t, const T& y) {
 /// Precondition: unit a, b.
 template<Scalar T>
 inline Quat<T> slerp_fast(const Quat<T>& a, const Quat<T>& b, const T& t) {
-    using std::sqrt;
-    const Quat<T> e = detail::path_end(a, b, SlerpPath::shortest);
-    const Quat<T> sum = a + e;
-    const T len = sqrt(dot(sum, sum)); // in [√2, 2]: no overflow, no cancellation
-    const Quat<T> m = sum / len;
-    const T y = len / T(2) - T(1); // cos of the half arc, minus 1: in [cos(π/4) − 1, 0]
-    if (t <= T(0.5)) {
-        const T s = T(2) * t;
-        return a * detail::slerp_weight_polynomial(T(1) - s, y) +
-               m * detail::slerp_weight_polynomial(s, y);
-    }
-    const T s = T(2) * t - T(1);
-    return m * detail::slerp_weight_polynomial(T(1) - s, y) +
-           e * detail::slerp_weight_polynomial(s, y);
+    return detail::slerp_polynomial(a, detail::path_end(a, b, SlerpPath::shortest), t);
 }
 
 /// World-frame angular velocity of slerp(a, b, ·, path, extra_turns), in radians per unit of t,
@@ -296,7 +380,8 @@ inline Vec3<T> nlerp_angular_acceleration(const Quat<T>& a, const Quat<T>& b, co
 
 /// Shoemake's SQUAD: slerp(slerp(q1, q2, t), slerp(s1, s2, t), 2t(1 − t)), every slerp with the
 /// signs as given (SlerpPath::as_given): put consecutive keys in one hemisphere first, and take
-/// s1, s2 from squad_control_point. Exact at t = 0 (q1) and t = 1 (q2). Precondition: unit inputs.
+/// s1, s2 from squad_control_point. Exact at t = 0 (q1) and t = 1 (q2). Precondition: unit inputs,
+/// |t| ≤ 1e150 or so (beyond, the weight 2t(1 − t) overflows to NaN).
 template<Scalar T>
 inline Quat<T> squad(const Quat<T>& q1, const Quat<T>& q2, const Quat<T>& s1, const Quat<T>& s2,
                      const T& t) {
@@ -396,9 +481,65 @@ inline Vec3<T> squad_angular_velocity(const Quat<T>& q1, const Quat<T>& q2, cons
     const Quat<T> p = slerp(q1, q2, t, SlerpPath::as_given);
     const Quat<T> s = slerp(s1, s2, t, SlerpPath::as_given);
     const T h = T(2) * t * (T(1) - t), dh = T(2) - T(4) * t;
-    const Vec3<T> c = detail::log_vector(conjugate(p) * s) * T(2);
+    // Equal inner points (a held pose) give exactly c = 0, not the rounding of p* ⊗ p.
+    const Vec3<T> c = p == s ? Vec3<T>{} : detail::log_vector(conjugate(p) * s) * T(2);
     const Vec3<T> dc = detail::inverse_left_jacobian_times(c, rotate(conjugate(p), ws - wp));
     return wp + rotate(p, detail::left_jacobian_times(c * h, c * dh + dc * h));
+}
+
+namespace detail {
+/// (dJ(r)/dt)·v along r(t) with ṙ = v, J the left Jacobian (left_jacobian_times): the part of
+/// the world angular acceleration of exp(r(t)) quadratic in ṙ, d(J ṙ)/dt = J r̈ + n(r, ṙ):
+///   n(r, v) = (r·v)·(c₂(θ) r × (r × v) − c₁(θ) r × v) + b(θ) v × (r × v),
+/// θ = |r|, b = (θ − sin θ)/θ³, c₁ = (2(1 − cos θ) − θ sin θ)/θ⁴, c₂ = (3 sin θ − θ cos θ − 2θ)/θ⁵
+/// (track/exp_map_jacobians.hpp; summed from their series below θ = 2, so no cancellation at
+/// small θ). It is that file's right-Jacobian term at −r, negated (J_left(r) = J_right(−r)).
+template<Scalar T>
+inline Vec3<T> left_jacobian_rate_term(const Vec3<T>& r, const Vec3<T>& v) {
+    const T theta = stable_norm(r);
+    const Vec3<T> rv = cross(r, v);
+    return (cross(r, rv) * exp_jacobian_c2(theta) - rv * exp_jacobian_c1(theta)) * dot(r, v) +
+           cross(v, rv) * x_minus_sin_over_x3(theta);
+}
+} // namespace detail
+
+/// World-frame angular acceleration α = dω/dt of squad(q1, q2, s1, s2, ·) at t, in radians per
+/// unit of t squared (ω as squad_angular_velocity: dq/dt = ½ (ω, 0) ⊗ q, so α = 2·vec(q̈ ⊗ q*)).
+/// Analytic: with p, s, h = 2t(1 − t), c = rotation vector of C = p* ⊗ s and r = h·c as in
+/// squad_angular_velocity, ω = ω_p + R_p ω_E with ω_E = J(r)·ṙ the world velocity of exp(r), so
+///   α = ω_p × (R_p ω_E) + R_p (J(r)·r̈ + n(r, ṙ)),   r̈ = h″c + 2h′ċ + h c̈,  h″ = −4,
+///   ċ = J(c)⁻¹ ω_C,  c̈ = J(c)⁻¹ (ω̇_C − n(c, ċ)),  ω_C = R_pᵀ(ω_s − ω_p),  ω̇_C = −(R_pᵀ ω_p) × ω_C,
+/// (ω_p, ω_s constant, J the left Jacobian, n its rate term detail::left_jacobian_rate_term).
+/// Every coefficient is summed from its series at small angles, so nearly equal keys (down to
+/// identical ones: α = 0 exactly) are computed without 0/0. Error: a few ε of max(1, |α|) (measured
+/// ≤ 8ε for float, double and long double, 14ε for cpp_bin_float_quad, against 50-digit differences
+/// in tests/interpolate_test.cpp, for random keys, keys 1e-8 rad apart and keys nearly half a turn
+/// apart); for tiny |α| that is absolute, not relative (the control points' offsets from the keys
+/// are differences of unit quaternions rounded to ε). Keys equally spaced
+/// about one axis with Shoemake's control points give α = 0. t outside [0, 1] extrapolates.
+/// Precondition: unit inputs, and p(t), s(t) not nearly opposite (p·s ≈ −1, where the inner
+/// slerp's axis and so α are undefined; as squad_angular_velocity).
+template<Scalar T>
+inline Vec3<T> squad_angular_acceleration(const Quat<T>& q1, const Quat<T>& q2, const Quat<T>& s1,
+                                          const Quat<T>& s2, const T& t) {
+    const Vec3<T> wp = slerp_angular_velocity(q1, q2, SlerpPath::as_given);
+    const Vec3<T> ws = slerp_angular_velocity(s1, s2, SlerpPath::as_given);
+    const Quat<T> p = slerp(q1, q2, t, SlerpPath::as_given);
+    const Quat<T> s = slerp(s1, s2, t, SlerpPath::as_given);
+    const Quat<T> pc = conjugate(p);
+    const T h = T(2) * t * (T(1) - t), dh = T(2) - T(4) * t, ddh(-4);
+    // Equal inner points (a held pose) give exactly c = 0, not the rounding of p* ⊗ p.
+    const Vec3<T> c = p == s ? Vec3<T>{} : detail::log_vector(pc * s) * T(2);
+    const Vec3<T> wc = rotate(pc, ws - wp);
+    const Vec3<T> dwc = -cross(rotate(pc, wp), wc);
+    const Vec3<T> dc = detail::inverse_left_jacobian_times(c, wc);
+    const Vec3<T> ddc =
+        detail::inverse_left_jacobian_times(c, dwc - detail::left_jacobian_rate_term(c, dc));
+    const Vec3<T> r = c * h, dr = c * dh + dc * h, ddr = c * ddh + dc * (T(2) * dh) + ddc * h;
+    const Vec3<T> we = rotate(p, detail::left_jacobian_times(r, dr));
+    const Vec3<T> dwe =
+        detail::left_jacobian_times(r, ddr) + detail::left_jacobian_rate_term(r, dr);
+    return cross(wp, we) + rotate(p, dwe);
 }
 
 /// Turns `from` towards `to` by at most `max_angle` radians (rotation angle, not the angle on the

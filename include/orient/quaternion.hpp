@@ -248,7 +248,14 @@ inline Quat<T> log(const Quat<T>& q) {
     const Vec3<T> v = q.vec();
     const T s = stable_norm(v);
     const T ln_norm = log(stable_norm(q));
-    if (s > T(0)) return Quat<T>::from_scalar_vector(ln_norm, v * (atan2(s, q.w) / s));
+    if (s > T(0)) {
+        const T angle = atan2(s, q.w), k = angle / s;
+        if (is_finite(k)) return Quat<T>::from_scalar_vector(ln_norm, v * k);
+        // k overflows only for a subnormal |v| with w < 0 (angle near π), where |v| itself has
+        // lost digits: the axis from v scaled up to a normal size first.
+        const Vec3<T> u = v / max_abs(v);
+        return Quat<T>::from_scalar_vector(ln_norm, u * (angle / norm(u)));
+    }
     if (q.w >= T(0)) return Quat<T>::from_scalar_vector(ln_norm, v);
     return Quat<T>::from_scalar_vector(ln_norm, Vec3<T>{pi<T>(), T(0), T(0)});
 }

@@ -48,8 +48,10 @@ enum class OutOfRange {
 
 namespace detail {
 
-/// Checks key times for a track: at least one, each finite, strictly increasing. Throws
-/// invalid_input naming `who`, the index and the value.
+/// Checks key times for a track: at least one, each finite, strictly increasing, and the span
+/// from the first to the last finite in T (the interval lengths t_{i+1} − t_i are divided by:
+/// times −1e308 and 1e308 would give an infinite length). Throws invalid_input naming `who`,
+/// the index and the value.
 template<Scalar T>
 inline void check_key_times(std::string_view who, std::span<const T> times) {
     if (times.empty())
@@ -63,6 +65,10 @@ inline void check_key_times(std::string_view who, std::span<const T> times) {
                                                  " is not greater than key time ", i - 1, " = ",
                                                  times[i - 1], " (times must strictly increase)"));
     }
+    if (!is_finite(T(times.back() - times.front())))
+        throw invalid_input(detail::describe(who, ": key times from ", times.front(), " to ",
+                                             times.back(),
+                                             " span more than the largest finite number"));
 }
 
 /// Checks one key quaternion and returns it normalised. Throws invalid_input naming `who`, what

@@ -30,7 +30,9 @@
 #include "spline.hpp"
 #include "squad.hpp"
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -66,9 +68,12 @@ public:
     /// and hemisphere-aligned to the previous key.
     ///
     /// Throws orient::invalid_input, naming the index and value, for: no keys; a different number
-    /// of times and keys; a NaN or infinite time; a time not greater than the one before; a key
+    /// of times and keys; a NaN or infinite time; a time not greater than the one before; two
+    /// consecutive times closer than (min/ε)^(1/3) or further apart than max^(1/3)/4 (about
+    /// 4.6e-98 and 1.4e102 in double: the spline's cubic divides by the interval cubed); a key
     /// that is zero or has a NaN or infinite component; for cubic_spline, an angular-rate iteration
-    /// that did not converge (unless options.on_nonconvergence is `keep`).
+    /// that did not converge (unless options.on_nonconvergence is `keep`: then spline_report()
+    /// says so, and rates that diverged may be NaN).
     RotationTrack(std::span<const T> times, std::span<const Quat<T>> keys, TrackInterpolation mode,
                   const TrackOptions<T>& options = {})
         : mode_(mode), options_(options) {
@@ -76,6 +81,19 @@ public:
             throw invalid_input(detail::describe("RotationTrack: ", times.size(), " key times but ",
                                                  keys.size(), " key rotations"));
         detail::check_key_times("RotationTrack", times);
+        // Intervals whose cube under- or overflows (the spline's cubic divides by h³), so short
+        // that the rates would overflow, or long enough to overflow themselves.
+        using std::pow;
+        static const T shortest = pow(std::numeric_limits<T>::min() / epsilon<T>(), T(1) / T(3));
+        static const T longest = pow(std::numeric_limits<T>::max(), T(1) / T(3)) / T(4);
+        for (std::size_t i = 0; i + 1 < times.size(); ++i) {
+            const T h = times[i + 1] - times[i];
+            if (!(h >= shortest && h <= longest))
+                throw invalid_input(detail::describe("RotationTrack: key times ", i, " and ", i + 1,
+                                                     " (", times[i], ", ", times[i + 1], ") are ",
+                                                     h, " apart: intervals must be in [", shortest,
+                                                     ", ", longest, "]"));
+        }
         times_.assign(times.begin(), times.end());
         keys_ = detail::aligned_unit_keys("RotationTrack", keys);
         if (keys_.size() < 2) return;
@@ -105,8 +123,9 @@ public:
     }
 
     /// The rotation, world-frame angular velocity and acceleration at time t (see the file
-    /// comment for key times and times outside the keys). Throws invalid_input for NaN t, and for
-    /// an infinite t with OutOfRange::extend.
+    /// comment for key times and times outside the keys). Throws invalid_input for NaN t, and, with
+    /// OutOfRange::extend on a track that moves (two keys or more, not step), for an infinite t
+    /// or a finite one so far outside the keys that the extended curve overflows.
     TrackSample<T> evaluate(const T& t) const { return sample(t, true); }
 
     /// The rotation at t, the same bits as evaluate(t).rotation without computing derivatives.
@@ -115,7 +134,8 @@ public:
     /// The curve of interval i = [t_i, t_{i+1}] evaluated at t with no clamping (t outside the
     /// interval continues that piece's formula). At t = t_{i+1} it gives the left-hand limit of
     /// the derivatives at key i + 1, at t = t_i the right-hand one. Step mode gives key i.
-    /// Throws invalid_input for i ≥ size() − 1 or a non-finite t.
+    /// Throws invalid_input for i ≥ size() − 1, a non-finite t, or a t so far outside the
+    /// interval that the continued formula overflows.
     TrackSample<T> evaluate_on_interval(std::size_t i, const T& t) const {
         if (keys_.size() < 2 || i + 1 >= keys_.size())
             throw invalid_input(detail::describe("RotationTrack::evaluate_on_interval: interval ",
@@ -123,7 +143,7 @@ public:
         if (!is_finite(t))
             throw invalid_input(detail::describe("RotationTrack::evaluate_on_interval: time ", t,
                                                  " is not a finite number"));
-        return on_interval(i, t, true);
+        return finite_extension(on_interval(i, t, true), t, "RotationTrack::evaluate_on_interval");
     }
 
 private:
@@ -132,6 +152,18 @@ private:
     }
 
     TrackSample<T> hold(std::size_t k) const { return {keys_[k], Vec3<T>{}, Vec3<T>{}}; }
+
+    // A piece's formula continued far outside its interval overflows (a spline's cubic, squad's
+    // weight 2u(1 − u), t − t_i itself): refused rather than returned as NaN or infinity (within
+    // the intervals RotationTrack accepts, the curve and its derivatives are finite).
+    static TrackSample<T> finite_extension(const TrackSample<T>& s, const T& t, const char* where) {
+        if (!is_finite(s.rotation) || !is_finite(s.angular_velocity) ||
+            !is_finite(s.angular_acceleration))
+            throw invalid_input(detail::describe(where, ": time ", t,
+                                                 " is too far outside the keys to extend the "
+                                                 "curve (it overflows)"));
+        return s;
+    }
 
     // evaluate / rotation_at: with derivatives = false the velocity and acceleration are left 0.
     TrackSample<T> sample(const T& t, bool derivatives) const {
@@ -150,7 +182,7 @@ private:
             if (!outside && !derivatives) return hold(end_key);
             TrackSample<T> s = on_interval(end_key == 0 ? 0 : n - 2, t, derivatives);
             if (!outside) s.rotation = keys_[end_key]; // a key time: the key itself
-            return s;
+            return finite_extension(s, t, "RotationTrack::evaluate");
         }
         const std::size_t i = detail::interval_index(std::span<const T>(times_), t);
         if (t == times_[i]) {

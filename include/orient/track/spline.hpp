@@ -163,7 +163,9 @@ inline SplineRates<T> solve_spline_rates(const std::vector<T>& times,
             for (std::size_t j = m; j-- > 0;)
                 if (j + 1 < m) y[j] -= c_prime[j] * y[j + 1];
             T change(0), scale(0);
+            bool rates_finite = true; // std::max below would skip a NaN
             for (std::size_t j = 0; j < m; ++j) {
+                rates_finite = rates_finite && is_finite(y[j]);
                 const Vec3<T> d = y[j] - rate[j + 1];
                 change = std::max(change, max_abs(d));
                 scale = std::max(scale, max_abs(y[j]));
@@ -173,7 +175,7 @@ inline SplineRates<T> solve_spline_rates(const std::vector<T>& times,
                 scale = std::max(scale, max_abs(rate[i]));
             s.report.iterations = it;
             s.report.last_relative_change = scale > T(0) ? change / scale : change;
-            const bool finite = is_finite(change) && is_finite(scale);
+            const bool finite = rates_finite && is_finite(change) && is_finite(scale);
             s.report.converged = finite && change <= s.report.tolerance * scale;
             if (s.report.converged || !finite) break;
         }

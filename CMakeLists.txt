@@ -10,6 +10,7 @@ option(ORIENT_BUILD_TESTS "Build orient's tests" ${ORIENT_TOP_LEVEL})
 option(ORIENT_BUILD_EXAMPLES "Build orient's examples" ${ORIENT_TOP_LEVEL})
 option(ORIENT_BUILD_CLI "Build the orient command-line tool (needs CLI11)" ${ORIENT_TOP_LEVEL})
 option(ORIENT_BUILD_BENCH "Build the benchmark and accuracy programs" OFF)
+option(ORIENT_BUILD_FUZZ "Build the libFuzzer targets and their CTest smoke runs (needs clang++)" OFF)
 option(ORIENT_WERROR "Treat warnings as errors in orient's own programs" OFF)
 set(ORIENT_SANITIZE "" CACHE STRING "Sanitizers for orient's own programs, e.g. address,undefined")
 
@@ -47,6 +48,10 @@ if(ORIENT_BUILD_EXAMPLES)
 endif()
 if(ORIENT_BUILD_BENCH)
     add_subdirectory(bench)
+endif()
+if(ORIENT_BUILD_FUZZ)
+    enable_testing()
+    add_subdirectory(fuzz)
 endif()
 
 # Installation: headers, CMake package (find_package(orient CONFIG)), pkg-config file.

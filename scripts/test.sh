@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every test twice: Release with g++, and Debug with clang++ under
-# AddressSanitizer + UndefinedBehaviorSanitizer. Warnings are errors in both.
+# AddressSanitizer + UndefinedBehaviorSanitizer, where the libFuzzer targets (fuzz/) also build
+# and run a short smoke pass over their seed corpora. Warnings are errors in both.
 # Usage: scripts/test.sh [release|sanitize]   (default: both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,5 +30,5 @@ fi
 if [[ $which == all || $which == sanitize ]]; then
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
         run debug-clang-asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
-        -DORIENT_SANITIZE=address,undefined
+        -DORIENT_SANITIZE=address,undefined -DORIENT_BUILD_FUZZ=ON
 fi

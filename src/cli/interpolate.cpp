@@ -10,9 +10,11 @@
 #include <orient/track.hpp>
 
 #include <cerrno>
+#include <charconv>
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -26,7 +28,7 @@ enum class Method { lerp, nlerp, slerp, squad, spline };
 struct InterpolateSettings {
     std::string from, to, method, input, output;
     bool times = false, degrees = false, normalize = false, orthonormalize = false, strict = false;
-    unsigned long long samples = 0;
+    std::string samples_text; // --samples N, parsed by samples_of (CLI11 would wrap "-1")
     int precision = 0;
 };
 
@@ -108,6 +110,23 @@ Quat<double> curve_at(Method method, const RotationTrack<double>& track, double 
                                   : nlerp(keys[i], keys[i + 1], u, SlerpPath::as_given);
 }
 
+/// The number of --samples: a whole decimal number from 2 to 2^64 - 1 (digits only: no sign,
+/// no exponent). Throws usage_error otherwise.
+unsigned long long samples_of(const std::string& text) {
+    unsigned long long n = 0;
+    const char* const end = text.data() + text.size();
+    const auto r = std::from_chars(text.data(), end, n);
+    const bool digits = !text.empty() && text[0] >= '0' && text[0] <= '9';
+    if (!digits || r.ptr != end || r.ec == std::errc::invalid_argument)
+        throw usage_error("--samples: \"" + text + "\" is not a whole number of samples");
+    if (r.ec == std::errc::result_out_of_range)
+        throw usage_error("--samples: " + text + " is more than 2^64 - 1 samples");
+    if (n < 2)
+        throw usage_error("--samples: N = " + text +
+                          ": at least 2 samples (the first and the last key time)");
+    return n;
+}
+
 int run_interpolate(const InterpolateSettings& s) {
     Rep from, to;
     try {
@@ -126,9 +145,7 @@ int run_interpolate(const InterpolateSettings& s) {
                           "unit quaternion between keys, so it can only be printed as --to quat "
                           "or quat-wxyz, not " +
                           to.name() + " (use --method nlerp for a rotation)");
-    if (s.samples < 2)
-        throw usage_error("--samples: N = " + std::to_string(s.samples) +
-                          ": at least 2 samples (the first and the last key time)");
+    const unsigned long long samples = samples_of(s.samples_text);
 
     InputFile input;
     std::string input_name = "standard input";
@@ -150,10 +167,9 @@ int run_interpolate(const InterpolateSettings& s) {
     OutputBuffer out(target.fd());
     OutputBuffer notes(2, std::size_t(1) << 16, "standard error");
     const double t0 = keys.times.front(), t1 = keys.times.back();
-    const double steps = static_cast<double>(s.samples - 1);
-    for (unsigned long long i = 0; i < s.samples; ++i) {
-        const double t =
-            i + 1 == s.samples ? t1 : t0 + (t1 - t0) * (static_cast<double>(i) / steps);
+    const double steps = static_cast<double>(samples - 1);
+    for (unsigned long long i = 0; i < samples; ++i) {
+        const double t = i + 1 == samples ? t1 : t0 + (t1 - t0) * (static_cast<double>(i) / steps);
         const Quat<double> q = curve_at(method, track, t);
         double v[16];
         std::size_t count = 4;
@@ -207,7 +223,7 @@ Command add_interpolate_command(CLI::App& parent) {
     app->add_option("--method", s->method, "lerp, nlerp, slerp, squad or spline")
         ->required()
         ->type_name("METHOD");
-    app->add_option("--samples", s->samples, "Number of output lines, at least 2")
+    app->add_option("--samples", s->samples_text, "Number of output lines, at least 2")
         ->required()
         ->type_name("N");
     app->add_flag("--times", s->times,

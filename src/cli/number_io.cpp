@@ -34,10 +34,13 @@ bool LineReader::fill() {
         begin_ = 0;
     }
     if (end_ == buffer_.size()) {
-        if (buffer_.size() >= max_line_)
+        // Room for a line of max_line_ bytes and its "\n" (doubling, straight to max_line_ + 1
+        // rather than to max_line_ and then one byte more).
+        if (buffer_.size() > max_line_)
             throw invalid_input("line " + std::to_string(line_number_ + 1) + " is longer than " +
                                 std::to_string(max_line_) + " bytes");
-        buffer_.resize(std::min(buffer_.size() * 2, max_line_));
+        const std::size_t doubled = buffer_.size() * 2;
+        buffer_.resize(doubled >= max_line_ ? max_line_ + 1 : doubled);
     }
     if (before_read_) before_read_();
     for (;;) {
@@ -90,11 +93,60 @@ constexpr bool is_space(char c) {
 
 /// A token in a message: quoted, cut after 40 bytes (the whole line is quoted after it).
 std::string quoted(std::string_view s) {
-    constexpr std::size_t limit = 40;
-    if (s.size() > limit) return "\"" + std::string(s.substr(0, limit)) + "...\"";
-    return "\"" + std::string(s) + "\"";
+    return quoted_text(s, 40);
+}
+
+/// The length of the well-formed UTF-8 character (2 to 4 bytes) at the start of s, or 0.
+std::size_t utf8_length(std::string_view s) {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+    const unsigned char c = byte(0);
+    std::size_t n;
+    unsigned char lo = 0x80, hi = 0xbf; // the allowed range of the second byte
+    if (c >= 0xc2 && c <= 0xdf)
+        n = 2;
+    else if (c >= 0xe0 && c <= 0xef) {
+        n = 3;
+        if (c == 0xe0) lo = 0xa0; // no overlong forms
+        if (c == 0xed) hi = 0x9f; // no surrogates
+    } else if (c >= 0xf0 && c <= 0xf4) {
+        n = 4;
+        if (c == 0xf0) lo = 0x90;
+        if (c == 0xf4) hi = 0x8f; // nothing above U+10FFFF
+    } else
+        return 0;
+    if (s.size() < n || byte(1) < lo || byte(1) > hi) return 0;
+    for (std::size_t i = 2; i < n; ++i)
+        if (byte(i) < 0x80 || byte(i) > 0xbf) return 0;
+    return n;
 }
 } // namespace
+
+std::string quoted_text(std::string_view text, std::size_t limit) {
+    static constexpr char hex[] = "0123456789abcdef";
+    std::string s = "\"";
+    std::size_t i = 0;
+    while (i < text.size() && i < limit) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            s += static_cast<char>(c);
+            ++i;
+            continue;
+        }
+        const std::size_t n = c >= 0x80 ? utf8_length(text.substr(i)) : 0;
+        if (n > 0 && i + n <= limit) {
+            s.append(text.substr(i, n));
+            i += n;
+            continue;
+        }
+        if (n > 0) break; // a character that does not fit before the cut
+        s += "\\x";
+        s += hex[c >> 4];
+        s += hex[c & 15];
+        ++i;
+    }
+    if (i < text.size()) s += "...";
+    return s + "\"";
+}
 
 bool is_blank_or_comment(std::string_view line) {
     for (const char c : line) {

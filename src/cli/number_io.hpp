@@ -48,7 +48,8 @@ public:
 
     /// Stores the next line, without its line end, in `line` (valid until the next call) and
     /// returns true; returns false at the end of the input. Throws io_error when reading fails,
-    /// orient::invalid_input for a line longer than `max_line`.
+    /// orient::invalid_input for a line longer than `max_line` bytes (counting a "\r" before its
+    /// "\n", not the "\n").
     bool next(std::string_view& line);
 
     /// The number of the line last returned, from 1.
@@ -84,6 +85,12 @@ std::string_view strip_byte_order_mark(std::string_view line);
 /// naming the offending text, for text that is not a number, a NaN or infinity, a value out of
 /// the range of double (such as 1e999 or 1e-999), or an empty field between commas.
 std::size_t parse_numbers(std::string_view line, double* out, std::size_t capacity);
+
+/// `text` quoted for a message: cut after `limit` bytes (then "..." follows, and a UTF-8
+/// character is never split), control bytes (below 0x20, 0x7f) and bytes that are not part of
+/// a well-formed UTF-8 character shown as \xNN, so that a message is always one line of valid
+/// UTF-8 whatever the input holds (NUL bytes, terminal escapes, binary data).
+std::string quoted_text(std::string_view text, std::size_t limit);
 
 /// x as the shortest text that reads back as x (for messages).
 std::string shortest_text(double x);

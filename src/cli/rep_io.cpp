@@ -8,21 +8,7 @@
 namespace orient::cli {
 
 std::string quoted_line(std::string_view text) {
-    constexpr std::size_t limit = 200;
-    std::string s = "\"";
-    for (std::size_t i = 0; i < text.size() && i < limit; ++i) {
-        const unsigned char c = static_cast<unsigned char>(text[i]);
-        if (c < 0x20 || c == 0x7f) {
-            static constexpr char hex[] = "0123456789abcdef";
-            s += "\\x";
-            s += hex[c >> 4];
-            s += hex[c & 15];
-        } else {
-            s += static_cast<char>(c);
-        }
-    }
-    if (text.size() > limit) s += "...";
-    return s + "\"";
+    return quoted_text(text, 200);
 }
 
 TimedKeys read_timed_keys(int fd, const std::string& name, const Rep& rep,

@@ -10,8 +10,8 @@
 
 namespace orient::cli {
 
-/// A line of input in error messages: quoted, cut after 200 bytes, control bytes shown as \xNN
-/// (the same form as `orient convert`'s messages).
+/// A line of input in error messages: quoted, cut after 200 bytes, control bytes and bytes that
+/// are not UTF-8 shown as \xNN (the same form as `orient convert`'s messages).
 std::string quoted_line(std::string_view text);
 
 /// Key rotations at key times.

@@ -173,13 +173,20 @@ std::size_t array_size(const Node& n, std::size_t at_least) {
     return n->size();
 }
 
-/// Strictly increasing finite times, each named by its path.
+/// Strictly increasing finite times, each named by its path; neighbours far enough apart that
+/// rates per unit of time (1 / their difference) are finite.
 void check_increasing(const std::vector<double>& times, const std::vector<std::string>& paths) {
-    for (std::size_t i = 1; i < times.size(); ++i)
+    for (std::size_t i = 1; i < times.size(); ++i) {
         if (!(times[i] > times[i - 1]))
             throw invalid_input(paths[i] + ": time " + shortest_text(times[i]) +
                                 " is not greater than the time before it, " +
                                 shortest_text(times[i - 1]) + " (times must strictly increase)");
+        if (!std::isfinite(1 / (times[i] - times[i - 1])))
+            throw invalid_input(paths[i] + ": time " + shortest_text(times[i]) +
+                                " is too close to the time before it, " +
+                                shortest_text(times[i - 1]) +
+                                ": 1 / their difference, a rate per unit of time, overflows");
+    }
 }
 
 EndCondition<double> end_condition(const Node& n) {
@@ -327,7 +334,16 @@ PathTiming<double> read_timing(const std::optional<Node>& node, const PathPart& 
                         shortest_text(v) + " gives no usable duration (a path of length 0?)");
         return PathTiming<double>::constant_speed(d);
     }
-    return PathTiming<double>::constant_speed(duration ? positive_number(*duration) : 1.0);
+    const double d = duration ? positive_number(*duration) : 1.0;
+    // Constant speed: the speed, length / duration, must be finite.
+    if (!std::isfinite(curve.length()))
+        throw invalid_input("path: the curve's length " + shortest_text(curve.length()) +
+                            " is not finite (its points are too far apart for constant speed; "
+                            "timing.times gives a timing that needs no length)");
+    if (duration && !(std::isfinite(curve.length() / d) && std::isfinite(1 / d)))
+        duration->fail("the duration " + shortest_text(d) +
+                       " is too short: the speed along the path (length / duration) overflows");
+    return PathTiming<double>::constant_speed(d);
 }
 
 LookFrame read_frame(const Node& n) {
@@ -512,6 +528,13 @@ std::string base_name(const std::string& path) {
     return name;
 }
 
+/// nlohmann-json's message with the bytes it quotes from the input ("last read: '...'", which
+/// may be binary) shown as \xNN where they are control bytes or not UTF-8: one clean line.
+std::string clean_message(const std::string& what) {
+    const std::string q = quoted_text(what, what.size());
+    return q.substr(1, q.size() - 2);
+}
+
 } // namespace
 
 Scene parse_scene(const std::string& json_text, const std::string& file_name) {
@@ -523,13 +546,13 @@ Scene parse_scene(const std::string& json_text, const std::string& file_name) {
         const std::size_t p = what.find("] ");
         if (p != std::string::npos) what = what.substr(p + 2);
         if (what.rfind("parse error ", 0) == 0) what = what.substr(12);
-        throw invalid_input("JSON syntax error " + what);
+        throw invalid_input("JSON syntax error " + clean_message(what));
     } catch (const json::exception& e) {
         // A number out of the range of double (1e999) is reported here, without a position.
         std::string what = e.what();
         const std::size_t p = what.find("] ");
         if (p != std::string::npos) what = what.substr(p + 2);
-        throw invalid_input("JSON: " + what);
+        throw invalid_input("JSON: " + clean_message(what));
     }
     const Node top{&root, ""};
     require_object(top, {"name", "path", "timing", "orientation", "output"});
@@ -569,6 +592,7 @@ Scene parse_scene(const std::string& json_text, const std::string& file_name) {
 }
 
 Scene load_scene(const std::string& path) {
+    constexpr std::size_t max_scene_bytes = std::size_t(16) << 20;
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw io_error("cannot open scene \"" + path + "\"", errno);
     std::string content;
@@ -583,6 +607,14 @@ Scene load_scene(const std::string& path) {
         }
         if (n == 0) break;
         content.append(buffer, static_cast<std::size_t>(n));
+        // Parsed, a scene takes about 15 times its size in memory (nlohmann-json's tree): the
+        // size is bounded so that memory is too (keys by the million: `orient interpolate`).
+        if (content.size() > max_scene_bytes) {
+            ::close(fd);
+            throw invalid_input("the scene file is larger than " + std::to_string(max_scene_bytes) +
+                                " bytes (16 MiB), the most orient animate reads (key rotations by "
+                                "the million stream through orient interpolate)");
+        }
     }
     ::close(fd);
     return parse_scene(content, path);

@@ -36,7 +36,8 @@ struct Scene {
 /// constant speed...).
 Scene parse_scene(const std::string& json_text, const std::string& file_name);
 
-/// Reads and parses the scene file at `path`. Throws io_error when it cannot be read, and as
+/// Reads and parses the scene file at `path`. Throws io_error when it cannot be read,
+/// orient::invalid_input when it is larger than 16 MiB (memory stays bounded), and as
 /// parse_scene.
 Scene load_scene(const std::string& path);
 

@@ -31,3 +31,22 @@ target_include_directories(presets_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(presets_cli_test PRIVATE ORIENT_CLI_PATH="$<TARGET_FILE:orient_cli>")
 add_dependencies(presets_cli_test orient_cli)
 gtest_discover_tests(presets_cli_test DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+
+# The tool under abuse: hostile input of every kind (tests/data/abuse/ holds the small files; the
+# big ones are made at run time in this build directory).
+add_executable(abuse_cli_test abuse_cli_test.cpp)
+target_link_libraries(abuse_cli_test PRIVATE orient_test_support)
+target_include_directories(abuse_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(abuse_cli_test PRIVATE ORIENT_CLI_PATH="$<TARGET_FILE:orient_cli>"
+    ORIENT_ABUSE_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/abuse"
+    ORIENT_ABUSE_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(abuse_cli_test orient_cli)
+gtest_discover_tests(abuse_cli_test DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+
+# Inputs the fuzz targets found in the tool's text input (fuzz/): LineReader and the number
+# parser, compiled in directly.
+add_executable(fuzz_regressions_cli_test fuzz_regressions_cli_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/cli/number_io.cpp)
+target_link_libraries(fuzz_regressions_cli_test PRIVATE orient_test_support)
+target_include_directories(fuzz_regressions_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
+gtest_discover_tests(fuzz_regressions_cli_test DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)

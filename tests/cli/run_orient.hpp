@@ -1,6 +1,11 @@
 // tests/cli/run_orient.hpp: runs the built `orient` program as a child process (fork, execv),
 // with its standard input from a file and its standard output and error captured in files,
 // and reports its exit status, output and peak memory (getrusage through wait4).
+//
+// ORIENT_CLI_WRAPPER: when this environment variable is set (words separated by spaces, such as
+// "valgrind --tool=memcheck --error-exitcode=99 --log-file=/tmp/vg.%p.log"), the `orient`
+// program (a program whose file name is "orient") is run under it; scripts/valgrind.sh uses it.
+// Other programs (bash in a pipeline test) are run as they are.
 #pragma once
 
 #include <cerrno>
@@ -72,6 +77,37 @@ inline void write_file(const std::string& path, const std::string& content) {
     out << content;
 }
 
+/// The command line that runs `program` with `args` (after the program name): the program
+/// itself, or under ORIENT_CLI_WRAPPER (see the file comment) when it is orient.
+inline std::vector<std::string> command_line(const std::string& program,
+                                             const std::vector<std::string>& args) {
+    std::vector<std::string> argv;
+    const char* wrapper = std::getenv("ORIENT_CLI_WRAPPER");
+    const std::size_t slash = program.rfind('/');
+    const std::string base = slash == std::string::npos ? program : program.substr(slash + 1);
+    if (wrapper && *wrapper && base == "orient") {
+        std::istringstream words(wrapper);
+        for (std::string w; words >> w;)
+            argv.push_back(w);
+    }
+    argv.push_back(program);
+    argv.insert(argv.end(), args.begin(), args.end());
+    return argv;
+}
+
+/// execv of a command line from command_line (execvp when wrapped: the wrapper is found on
+/// PATH). Returns only on failure.
+inline void exec_command(std::vector<std::string>& argv_s) {
+    std::vector<char*> argv;
+    for (std::string& a : argv_s)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (argv_s.front().find('/') == std::string::npos)
+        ::execvp(argv[0], argv.data());
+    else
+        ::execv(argv[0], argv.data());
+}
+
 /// What a run of the program did.
 struct RunResult {
     int status = -1;      ///< exit status (when exited)
@@ -88,6 +124,8 @@ struct RunSpec {
     std::string stdin_path;          ///< read standard input from this file instead
     std::string stdout_path;         ///< send standard output here instead of capturing it
     bool stdout_closed_pipe = false; ///< standard output is a pipe whose reader has gone
+    bool stdout_closed = false;      ///< no standard output at all (descriptor 1 closed)
+    bool stdin_closed = false;       ///< no standard input at all (descriptor 0 closed)
 };
 
 inline RunResult run_program(const std::string& program, const RunSpec& spec, const TempDir& dir) {
@@ -97,12 +135,7 @@ inline RunResult run_program(const std::string& program, const RunSpec& spec, co
     int pipe_fds[2] = {-1, -1};
     if (spec.stdout_closed_pipe && ::pipe(pipe_fds) != 0) throw std::runtime_error("pipe");
 
-    std::vector<std::string> argv_s{program};
-    argv_s.insert(argv_s.end(), spec.args.begin(), spec.args.end());
-    std::vector<char*> argv;
-    for (std::string& a : argv_s)
-        argv.push_back(a.data());
-    argv.push_back(nullptr);
+    std::vector<std::string> argv_s = command_line(program, spec.args);
 
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork failed");
@@ -121,8 +154,10 @@ inline RunResult run_program(const std::string& program, const RunSpec& spec, co
         ::dup2(in, 0);
         ::dup2(out, 1);
         ::dup2(err, 2);
+        if (spec.stdin_closed) ::close(0);
+        if (spec.stdout_closed) ::close(1);
         ::signal(SIGPIPE, SIG_DFL); // as a shell would start it
-        ::execv(program.c_str(), argv.data());
+        exec_command(argv_s);
         ::_exit(127);
     }
     if (spec.stdout_closed_pipe) {
@@ -153,12 +188,7 @@ public:
     Conversation(const std::string& program, std::vector<std::string> args) {
         int to_child[2], from_child[2];
         if (::pipe(to_child) != 0 || ::pipe(from_child) != 0) throw std::runtime_error("pipe");
-        std::vector<std::string> argv_s{program};
-        argv_s.insert(argv_s.end(), args.begin(), args.end());
-        std::vector<char*> argv;
-        for (std::string& a : argv_s)
-            argv.push_back(a.data());
-        argv.push_back(nullptr);
+        std::vector<std::string> argv_s = command_line(program, args);
         pid_ = ::fork();
         if (pid_ < 0) throw std::runtime_error("fork failed");
         if (pid_ == 0) {
@@ -168,7 +198,7 @@ public:
             ::dup2(null, 2);
             ::close(to_child[1]);
             ::close(from_child[0]);
-            ::execv(program.c_str(), argv.data());
+            exec_command(argv_s);
             ::_exit(127);
         }
         ::close(to_child[0]);

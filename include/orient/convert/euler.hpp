@@ -279,7 +279,9 @@ inline EulerResult<T> to_euler_three_axis(const Quat<T>& q, const EulerSequence&
 /// Three-axis sequences: Tait–Bryan middle angle in [−π/2, π/2], proper Euler middle angle in
 /// [0, π], the other two in (−π, π]. When the middle angle is within `lock_tolerance` radians of
 /// a limit (gimbal lock) the result says so, its third angle is 0 and the first holds the whole
-/// turn; the angles rebuild q either way (backward error ≤ 4ε with the default tolerance).
+/// turn; the angles rebuild q either way: backward error ≤ 4ε, except just inside the default
+/// tolerance, where the dropped part of the turn (up to 2τ = 4ε) adds to the rounding of the
+/// locked angle: up to 4.75ε (double) and 4.08ε (float) measured by tests/properties_test.cpp.
 ///
 /// One- and two-axis sequences cannot hold every rotation, so the result is a projection and its
 /// `projection_error` is the angle it misses by. One axis A: the twist of q about A, the nearest

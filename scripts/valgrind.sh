@@ -9,7 +9,8 @@
 #
 # Environment: CXX (compiler, default g++), JOBS (build jobs, default 2), FILTER (a GoogleTest
 # filter, default: everything but the tests that measure memory or stream millions of lines,
-# whose point is lost under Valgrind and which take minutes there).
+# whose point is lost under Valgrind and which take minutes there, and the 900 REP pairs, whose
+# conversions the other tests run too: 900 starts of orient take half an hour under memcheck).
 #
 # Exit status: 0 when every test passed and Valgrind reported nothing, 1 otherwise.
 set -euo pipefail
@@ -29,7 +30,7 @@ rm -rf "$logs"
 mkdir -p "$logs"
 export ORIENT_CLI_WRAPPER="valgrind --tool=memcheck --error-exitcode=99 --leak-check=full \
 --quiet --log-file=$logs/vg.%p.log"
-slow='*MillionLines*:*Million*:*HundredMegabyte*:*BoundedMemory*'
+slow='*MillionLines*:*Million*:*HundredMegabyte*:*BoundedMemory*:*EveryPairOfAllThirtyReps*'
 filter=${FILTER:-*:-$slow}
 
 failed=()

@@ -15,8 +15,8 @@
 #pragma once
 
 #include "error.hpp"
+#include "exp_map_jacobians.hpp"
 #include "quaternion.hpp"
-#include "track/exp_map_jacobians.hpp"
 #include "vector.hpp"
 
 #include <type_traits>
@@ -492,7 +492,7 @@ namespace detail {
 /// the world angular acceleration of exp(r(t)) quadratic in ṙ, d(J ṙ)/dt = J r̈ + n(r, ṙ):
 ///   n(r, v) = (r·v)·(c₂(θ) r × (r × v) − c₁(θ) r × v) + b(θ) v × (r × v),
 /// θ = |r|, b = (θ − sin θ)/θ³, c₁ = (2(1 − cos θ) − θ sin θ)/θ⁴, c₂ = (3 sin θ − θ cos θ − 2θ)/θ⁵
-/// (track/exp_map_jacobians.hpp; summed from their series below θ = 2, so no cancellation at
+/// (exp_map_jacobians.hpp; summed from their series below θ = 2, so no cancellation at
 /// small θ). It is that file's right-Jacobian term at −r, negated (J_left(r) = J_right(−r)).
 template<Scalar T>
 inline Vec3<T> left_jacobian_rate_term(const Vec3<T>& r, const Vec3<T>& v) {

@@ -3,7 +3,7 @@
 // CUBICSPLINE). Both return TrackSample: rotation, world-frame angular velocity and acceleration.
 #pragma once
 
-#include "track/exp_map_jacobians.hpp"
+#include "exp_map_jacobians.hpp"
 #include "track/gltf.hpp"
 #include "track/keys.hpp"
 #include "track/rotation_track.hpp"

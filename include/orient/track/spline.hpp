@@ -7,7 +7,7 @@
 //   q(t) = q_i ⊗ Exp(r_i(τ)),  τ = t − t_i,  r_i cubic with r_i(0) = 0, r_i(h_i) = θ_i,
 //   r_i′(0) = ω_i, r_i′(h_i) = J⁻¹(θ_i) ω_{i+1},
 // where ω_i is the body-frame angular velocity at key i (J is the right Jacobian of Exp, see
-// exp_map_jacobians.hpp; at r = 0 it is I). So the body angular velocity J(r)r′ is continuous
+// ../exp_map_jacobians.hpp; at r = 0 it is I). So the body angular velocity J(r)r′ is continuous
 // by construction, and q passes through every key.
 //
 // The system. Angular acceleration α = J(r) r″ + n(r, r′) must agree at each interior key i
@@ -43,8 +43,8 @@
 // (scipy stops after 10 fixed-point iterations and says nothing.)
 #pragma once
 
+#include "../exp_map_jacobians.hpp"
 #include "../quaternion.hpp"
-#include "exp_map_jacobians.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -25,12 +25,12 @@
 // Derivatives. p = A ⊗ Exp(g·ψ) with A(u) = slerp(q_i, q_{i+1}, u) = q_i Exp(uφ),
 // B(u) = slerp(s_i, s_{i+1}, u) = s_i Exp(uσ), C = A⁻¹B = Exp(ψ), g = 2u(1 − u). Every factor's
 // body-frame velocity and acceleration follows from the exponential-map Jacobians
-// (exp_map_jacobians.hpp) and the product rule for R = R_A R_E: ω = R_Eᵀ ω_A + ω_E,
+// (../exp_map_jacobians.hpp) and the product rule for R = R_A R_E: ω = R_Eᵀ ω_A + ω_E,
 // α = R_Eᵀ α_A + α_E + (R_Eᵀ ω_A) × ω_E. No finite differences anywhere.
 #pragma once
 
+#include "../exp_map_jacobians.hpp"
 #include "../interpolate.hpp"
-#include "exp_map_jacobians.hpp"
 
 namespace orient {
 

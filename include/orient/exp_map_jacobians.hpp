@@ -1,7 +1,8 @@
-// orient/track/exp_map_jacobians.hpp: how a rotation written as an exponential, R(t) =
+// orient/exp_map_jacobians.hpp: how a rotation written as an exponential, R(t) =
 // R₀·Exp(r(t)), moves when its rotation vector r(t) moves: the body-frame angular velocity and
-// acceleration in terms of r, ṙ, r̈, and back. The SQUAD and C² spline modes of RotationTrack
-// differentiate their curves with these.
+// acceleration in terms of r, ṙ, r̈, and back. squad's angular velocity and acceleration
+// (interpolate.hpp) and the SQUAD and C² spline modes of RotationTrack (track/) differentiate
+// their curves with these.
 //
 // With θ = |r| and [r]× the cross-product matrix (rotation vector r: angle |r| radians about
 // r/|r|):
@@ -27,9 +28,9 @@
 // below its cut-off the slip is under 1e-11.)
 #pragma once
 
-#include "../detail/series.hpp"
-#include "../matrix.hpp"
-#include "../vector.hpp"
+#include "detail/series.hpp"
+#include "matrix.hpp"
+#include "vector.hpp"
 
 namespace orient::detail {
 

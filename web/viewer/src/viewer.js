@@ -208,6 +208,25 @@ class View {
 
 // --- the page -----------------------------------------------------------------------------------
 
+// Three objects in a row in `view`, one per item of `items` (each gets .body, the object, and .div,
+// its label's element), each in the scene's world frame with `up` up the screen.
+function placeSideBySide(view, items, up, spacing) {
+  items.forEach((m, k) => {
+    const holder = new THREE.Group();
+    holder.position.x = (k - 1) * spacing;
+    const frame = sceneFrame(up);
+    m.body = makeBody(1);
+    frame.add(m.body, worldAxes(0.9, false));
+    holder.add(frame);
+    const { label, div } = textLabel(m.name);
+    label.position.set(0, -1.05, 0);
+    holder.add(label);
+    m.div = div;
+    view.scene.add(holder);
+  });
+  view.frame(new THREE.Vector3(0, -0.15, 0), new THREE.Vector3(0, 0.32, 1), 13.5);
+}
+
 function main() {
   const element = $('orient-scene-data');
   let data;
@@ -316,20 +335,7 @@ function main() {
     { name: 'SQUAD', list: compare.squad_xyzw, speed: compare.squad_speed, color: '#1f77b4' },
   ];
   const spacing = 4.2;
-  methods.forEach((m, k) => {
-    const holder = new THREE.Group();
-    holder.position.x = (k - 1) * spacing;
-    const frame = sceneFrame(up);
-    m.body = makeBody(1);
-    frame.add(m.body, worldAxes(0.9, false));
-    holder.add(frame);
-    const { label, div } = textLabel(m.name);
-    label.position.set(0, -1.05, 0);
-    holder.add(label);
-    m.div = div;
-    compareView.scene.add(holder);
-  });
-  compareView.frame(new THREE.Vector3(0, -0.15, 0), new THREE.Vector3(0, 0.32, 1), 13.5);
+  placeSideBySide(compareView, methods, up, spacing);
   const compareSlider = $('compare-time');
   compareSlider.min = String(t0);
   compareSlider.max = String(t1);
@@ -426,20 +432,7 @@ function main() {
     { name: 'Euler XYZ (0, 0, 0) → (180, 0, 180)', list: euler.euler_alias_xyzw, angles: (u) => [180 * u, 0, 180 * u] },
     { name: 'quaternion slerp (either triple)', list: euler.slerp_xyzw, angles: null },
   ];
-  cases.forEach((m, k) => {
-    const holder = new THREE.Group();
-    holder.position.x = (k - 1) * spacing;
-    const frame = sceneFrame(up);
-    m.body = makeBody(1);
-    frame.add(m.body, worldAxes(0.9, false));
-    holder.add(frame);
-    const { label, div } = textLabel(m.name);
-    label.position.set(0, -1.05, 0);
-    holder.add(label);
-    m.div = div;
-    eulerView.scene.add(holder);
-  });
-  eulerView.frame(new THREE.Vector3(0, -0.15, 0), new THREE.Vector3(0, 0.32, 1), 13.5);
+  placeSideBySide(eulerView, cases, up, spacing);
   $('euler-note').textContent =
     '(0, 180, 0) and (180, 0, 180) are the same orientation (intrinsic XYZ, degrees; the two differ by ' +
     (euler.end_difference_rad * DEG < 1e-6 ? (euler.end_difference_rad * DEG).toExponential(1) : fmt(euler.end_difference_rad * DEG, 6)) + '°, rounding; true in every Tait–Bryan sequence). Interpolating the angles from (0, 0, 0) to each gives at u = 0.5 ' +

@@ -17,8 +17,9 @@
 //                                    (PathOrientation::follow_path; 64 precomputed frames per
 //                                    segment), PathAnimation::sample (its angular velocity is a
 //                                    central difference: two more frames per pose)
-// Each `_sorted` op is the same on sorted times. Registered at static initialisation (this file
-// is a member of the `speed` target; bench/speed.cpp needs no call).
+// Each `_sorted` op is the same on sorted times (path_pose_keyed_sorted/orient through a
+// PathCursor, as a caller sampling in time order would). Registered at static initialisation (this
+// file is a member of the `speed` target; bench/speed.cpp needs no call).
 #include "speed_ops.hpp"
 
 #include <orient/animation/path_animation.hpp>
@@ -154,7 +155,14 @@ void path_ops(std::size_t n) {
             const PathAnimation<T> anim = keyed_animation<T>(T(0.5));
             const std::vector<T> times = sample_times<T>(n, sorted);
             std::vector<Pose<T>> out(n);
-            time_map(st, n, out, [&](std::size_t i) { return anim.sample(times[i]); });
+            if (sorted) {
+                // What a caller sampling in time order does: one PathCursor, which spares the
+                // interval searches while times stay in an interval (the poses are the same).
+                PathCursor cursor;
+                time_map(st, n, out, [&](std::size_t i) { return anim.sample(times[i], cursor); });
+            } else {
+                time_map(st, n, out, [&](std::size_t i) { return anim.sample(times[i]); });
+            }
         });
         add<T>("path_pose_keyed_uniform" + suffix, "orient", n, bytes,
                [=](auto& st, std::size_t n) {

@@ -168,6 +168,15 @@ struct Pose {
     T parameter{0}; ///< the curve parameter u at τ
 };
 
+/// A sampling cursor for PathAnimation::sample(t, cursor): the key-time interval and the track
+/// interval found for the last time sampled through it (see TrackCursor, track/keys.hpp). The
+/// poses are exactly those of sample(t); times that stay in one interval (sorted times) skip the
+/// binary searches. One cursor per animation and per thread; any cursor value is accepted.
+struct PathCursor {
+    std::size_t timing_interval = 0;
+    TrackCursor track{};
+};
+
 /// The homogeneous 4×4 matrix of a pose: rotation in the upper-left 3×3, position in column 3,
 /// so `to_mat4(pose).transform_point(body_point)` is the body point in the world.
 template<Scalar T>
@@ -221,36 +230,40 @@ public:
 
     /// Curve parameter u at clip time τ (clamped to the clip) and du/dτ.
     ValueRate<T> parameter_at_clip_time(const T& clip_time) const {
-        const T tau = clamp_clip(clip_time);
-        if (timing_.kind() == PathTiming<T>::Kind::key_times) {
-            const std::vector<T>& times = timing_.times();
-            const std::size_t k = detail::interval_index(std::span<const T>(times), tau);
-            const T h = times[k + 1] - times[k];
-            T frac = (tau - times[k]) / h;
-            if (frac > T(1)) frac = T(1);
-            return {T(static_cast<unsigned long>(k)) + frac, T(1) / h};
-        }
-        const T length = curve_.length();
-        T s = length * ((tau - start_) / duration_);
-        if (s > length) s = length;
-        const T u = curve_.parameter_at_distance(s);
-        const T speed = stable_norm(curve_.derivative(u));
-        const T rate = speed > T(0) ? (length / duration_) / speed : T(0);
-        return {u, rate};
+        std::size_t hint = no_hint;
+        return parameter_at(clip_time, hint);
     }
 
     /// The pose at wall time t (see Pose). Throws invalid_input for non-finite t.
     Pose<T> sample(const T& t) const {
+        PathCursor cursor{no_hint, TrackCursor{no_hint}};
+        return sample(t, cursor);
+    }
+
+    /// sample(t), exactly, with a cursor (PathCursor) that spares sorted times the interval
+    /// searches. Throws invalid_input for non-finite t.
+    Pose<T> sample(const T& t, PathCursor& cursor) const {
         const ValueRate<T> tau = clip_time_at(t);
         Pose<T> pose;
         pose.time = t;
         pose.clip_time = tau.value;
-        const ValueRate<T> u = parameter_at_clip_time(tau.value);
+        const ValueRate<T> u = parameter_at(tau.value, cursor.timing_interval);
         pose.parameter = u.value;
-        pose.position = curve_.position(u.value);
-        pose.velocity = velocity_per_clip_time(u) * tau.rate;
+        if (timing_.kind() == PathTiming<T>::Kind::key_times) {
+            // velocity_per_clip_time's key-times case, from the same lookup as the position.
+            const auto [position, derivative] = curve_.position_and_derivative(u.value);
+            pose.position = position;
+            pose.velocity = derivative * u.rate * tau.rate;
+        } else {
+            pose.position = curve_.position(u.value);
+            pose.velocity = velocity_per_clip_time(u) * tau.rate;
+        }
         if (const RotationTrack<T>* track = orientation_.track()) {
-            const TrackSample<T> s = track->evaluate(tau.value);
+            // The track's key times are often the timing's: its interval is then the one just
+            // found (a hint only: the track checks it).
+            if (timing_.kind() == PathTiming<T>::Kind::key_times)
+                cursor.track.interval = cursor.timing_interval;
+            const TrackSample<T> s = track->evaluate(tau.value, cursor.track);
             pose.rotation = s.rotation;
             pose.angular_velocity = s.angular_velocity * tau.rate;
             return pose;
@@ -314,6 +327,28 @@ public:
 
 private:
     using OKind = typename PathOrientation<T>::Kind;
+    // A hint no interval has (see detail::interval_index with a hint).
+    static constexpr std::size_t no_hint = std::numeric_limits<std::size_t>::max();
+
+    // parameter_at_clip_time, the key-time interval looked up from `hint` (set to it).
+    ValueRate<T> parameter_at(const T& clip_time, std::size_t& hint) const {
+        const T tau = clamp_clip(clip_time);
+        if (timing_.kind() == PathTiming<T>::Kind::key_times) {
+            const std::vector<T>& times = timing_.times();
+            const std::size_t k = detail::interval_index(std::span<const T>(times), tau, hint);
+            const T h = times[k + 1] - times[k];
+            T frac = (tau - times[k]) / h;
+            if (frac > T(1)) frac = T(1);
+            return {T(static_cast<unsigned long>(k)) + frac, T(1) / h};
+        }
+        const T length = curve_.length();
+        T s = length * ((tau - start_) / duration_);
+        if (s > length) s = length;
+        const T u = curve_.parameter_at_distance(s);
+        const T speed = stable_norm(curve_.derivative(u));
+        const T rate = speed > T(0) ? (length / duration_) / speed : T(0);
+        return {u, rate};
+    }
 
     CatmullRomCurve<T> curve_;
     PathTiming<T> timing_;

@@ -154,6 +154,12 @@ public:
         const Location at = locate(u, options_.closed, "derivative");
         return segments_[at.segment].derivative(at.t);
     }
+    /// position(u) and derivative(u), exactly, from one lookup of the segment.
+    std::pair<Vec3<T>, Vec3<T>> position_and_derivative(const T& u) const {
+        const Location at = locate(u, options_.closed, "position_and_derivative");
+        const HermiteSegment<T>& s = segments_[at.segment];
+        return {s.position(at.t), s.derivative(at.t)};
+    }
     /// d²P/du² at u (same rules as derivative). Not continuous across knots (the curve is cubic
     /// per segment and only C¹).
     Vec3<T> second_derivative(const T& u) const {

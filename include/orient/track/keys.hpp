@@ -40,6 +40,17 @@ struct TrackSample {
     }
 };
 
+/// A sampling cursor: the interval a track found for the last time sampled through it. Passing
+/// the same cursor to successive calls (`RotationTrack::evaluate(t, cursor)`, `rotation_at(t,
+/// cursor)`) makes times that stay in one interval, as sorted or nearly sorted times mostly do,
+/// skip the binary search; the results are exactly those of the calls without a cursor, for any
+/// times in any order (a stale interval only costs a comparison). A cursor holds no reference to
+/// the track: one cursor per track and per thread (it is written by every call); a default
+/// cursor, or one used with another track, is merely a poor hint.
+struct TrackCursor {
+    std::size_t interval = 0;
+};
+
 /// What a track does at times outside [t_first, t_last].
 enum class OutOfRange {
     clamp,  ///< hold the first or last key: that rotation, zero velocity and acceleration
@@ -99,13 +110,37 @@ inline std::vector<Quat<T>> aligned_unit_keys(std::string_view who, std::span<co
 }
 
 /// Index i of the interval [t_i, t_{i+1}) holding t, by binary search, clamped to the first and
-/// last interval (t < t_0 gives 0, t ≥ t_last gives the last interval). Precondition: at least 2
-/// strictly increasing times; t not NaN.
+/// last interval (t < t_0 gives 0, t ≥ t_last gives the last interval): the same index as
+/// std::upper_bound(times, t) − 1, clamped. Branch-free: the search halves a window of fixed
+/// length (⌈log₂ n⌉ steps whatever t is), keeping the upper half when its first time is ≤ t, a
+/// select the compiler makes a conditional move; so random times cost no mispredicted branch.
+/// Precondition: at least 2 strictly increasing times; t not NaN (a NaN t gives 0).
 template<Scalar T>
 inline std::size_t interval_index(std::span<const T> times, const T& t) {
-    const auto it = std::upper_bound(times.begin(), times.end(), t);
-    std::size_t i = it == times.begin() ? 0 : static_cast<std::size_t>(it - times.begin()) - 1;
-    return std::min(i, times.size() - 2);
+    const T* base = times.data();
+    std::size_t len = times.size();
+    // Invariant: the last time ≤ t (if any is) lies in [base, base + len), and base[0] ≤ t
+    // unless base is still times[0].
+    while (len > 1) {
+        const std::size_t half = len / 2;
+        base = base[half] <= t ? base + half : base;
+        len -= half;
+    }
+    const std::size_t i = static_cast<std::size_t>(base - times.data());
+    return i < times.size() - 2 ? i : times.size() - 2;
+}
+
+/// interval_index(times, t), first trying `hint` (the interval found last time): when
+/// times[hint] ≤ t < times[hint + 1] that is the answer and no search is made; otherwise the
+/// binary search. Either way the result is exactly interval_index(times, t) (the hint only saves
+/// work, a wrong or stale one costs one comparison), and `hint` is set to it. Preconditions as
+/// interval_index; any hint value is accepted.
+template<Scalar T>
+inline std::size_t interval_index(std::span<const T> times, const T& t, std::size_t& hint) {
+    const std::size_t h = hint;
+    if (h < times.size() - 1 && times[h] <= t && t < times[h + 1]) return h;
+    hint = interval_index(times, t);
+    return hint;
 }
 
 } // namespace detail

@@ -18,6 +18,12 @@
 // `evaluate_on_interval(i − 1, t_i)` for the other side. Outside [t_first, t_last] the track
 // clamps (holds the end key, derivatives 0) unless OutOfRange::extend is chosen.
 //
+// Sampling: the interval holding t is found by a branch-free binary search over the key times
+// (or from a TrackCursor's last interval, for sorted times); everything of an interval that does
+// not depend on t (slerp's arc and tangents, squad's inner slerps, the spline's cubic
+// coefficients, linear's constant angular velocity) is computed once at construction, so a
+// sample gives the same bits as the per-sample formulas (tests/track_sampling_test.cpp).
+//
 // Editing: a RotationTrack is immutable, built from its keys; everything it precomputes
 // (control points, spline rates) belongs to that one set of keys. To change a key, build a new
 // track from the edited times and keys (`times()` and `keys()` give them back): no cache can go
@@ -97,6 +103,7 @@ public:
         times_.assign(times.begin(), times.end());
         keys_ = detail::aligned_unit_keys("RotationTrack", keys);
         if (keys_.size() < 2) return;
+        if (mode_ == TrackInterpolation::linear) build_linear();
         if (mode_ == TrackInterpolation::squad) build_squad();
         if (mode_ == TrackInterpolation::cubic_spline) build_spline();
     }
@@ -126,10 +133,28 @@ public:
     /// comment for key times and times outside the keys). Throws invalid_input for NaN t, and, with
     /// OutOfRange::extend on a track that moves (two keys or more, not step), for an infinite t
     /// or a finite one so far outside the keys that the extended curve overflows.
-    TrackSample<T> evaluate(const T& t) const { return sample(t, true); }
+    TrackSample<T> evaluate(const T& t) const {
+        std::size_t hint = no_hint;
+        return sample(t, true, hint);
+    }
 
     /// The rotation at t, the same bits as evaluate(t).rotation without computing derivatives.
-    Quat<T> rotation_at(const T& t) const { return sample(t, false).rotation; }
+    Quat<T> rotation_at(const T& t) const {
+        std::size_t hint = no_hint;
+        return sample(t, false, hint).rotation;
+    }
+
+    /// evaluate(t), exactly, starting the interval lookup at the cursor's interval and leaving the
+    /// interval of t there (TrackCursor, track/keys.hpp): for sorted times, in the same interval
+    /// most of the time, no binary search. Same errors as evaluate(t).
+    TrackSample<T> evaluate(const T& t, TrackCursor& cursor) const {
+        return sample(t, true, cursor.interval);
+    }
+
+    /// rotation_at(t), exactly, with a cursor (as evaluate(t, cursor)).
+    Quat<T> rotation_at(const T& t, TrackCursor& cursor) const {
+        return sample(t, false, cursor.interval).rotation;
+    }
 
     /// The curve of interval i = [t_i, t_{i+1}] evaluated at t with no clamping (t outside the
     /// interval continues that piece's formula). At t = t_{i+1} it gives the left-hand limit of
@@ -165,8 +190,12 @@ private:
         return s;
     }
 
+    // A hint no interval has: the lookup goes straight to the binary search.
+    static constexpr std::size_t no_hint = std::numeric_limits<std::size_t>::max();
+
     // evaluate / rotation_at: with derivatives = false the velocity and acceleration are left 0.
-    TrackSample<T> sample(const T& t, bool derivatives) const {
+    // `hint`: the interval to try first, set to the interval of t when t is inside the keys.
+    TrackSample<T> sample(const T& t, bool derivatives, std::size_t& hint) const {
         check_time(t);
         const std::size_t n = keys_.size();
         if (n == 1) return hold(0);
@@ -184,7 +213,7 @@ private:
             if (!outside) s.rotation = keys_[end_key]; // a key time: the key itself
             return finite_extension(s, t, "RotationTrack::evaluate");
         }
-        const std::size_t i = detail::interval_index(std::span<const T>(times_), t);
+        const std::size_t i = detail::interval_index(std::span<const T>(times_), t, hint);
         if (t == times_[i]) {
             if (!derivatives) return hold(i);
             TrackSample<T> s = on_interval(i, t, true);
@@ -197,29 +226,39 @@ private:
     // The piece of interval i at t. Preconditions: i valid, t finite.
     TrackSample<T> on_interval(std::size_t i, const T& t, bool derivatives) const {
         const Quat<T>& q0 = keys_[i];
-        const Quat<T>& q1 = keys_[i + 1];
         const T h = times_[i + 1] - times_[i];
         const T u = (t - times_[i]) / h;
         switch (mode_) {
         case TrackInterpolation::step:
             return hold(i);
         case TrackInterpolation::linear:
-            return {slerp(q0, q1, u, SlerpPath::as_given),
-                    derivatives ? slerp_angular_velocity(q0, q1, SlerpPath::as_given) / h
-                                : Vec3<T>{},
-                    Vec3<T>{}};
+            // slerp(q_i, q_{i+1}, u, as_given) and slerp_angular_velocity(q_i, q_{i+1}) / h.
+            return {key_pieces_[i].at(u), derivatives ? rates_[i] : Vec3<T>{}, Vec3<T>{}};
         case TrackInterpolation::squad: {
-            if (!derivatives) return {squad(q0, q1, controls_[i], controls_[i + 1], u), {}, {}};
+            if (!derivatives) {
+                // squad(q_i, q_{i+1}, s_i, s_{i+1}, u), its inner slerps precomputed.
+                const T g = T(2) * u * (T(1) - u);
+                return {
+                    slerp(key_pieces_[i].at(u), control_pieces_[i].at(u), g, SlerpPath::as_given),
+                    {},
+                    {}};
+            }
             const detail::SquadPieceDerivatives<T> d =
-                detail::squad_piece_derivatives(q0, q1, controls_[i], controls_[i + 1], u);
+                detail::squad_piece_derivatives(key_pieces_[i], control_pieces_[i],
+                                                squad_key_turns_[i], squad_control_turns_[i], u);
             return world_sample(d.rotation, d.body_velocity / h, d.body_acceleration / (h * h));
         }
         case TrackInterpolation::cubic_spline:
         default: {
-            const detail::SplinePiecePoint<T> p = detail::spline_piece_point(
-                spline_.theta[i], spline_.start_rate[i], spline_.end_rate[i], h, t - times_[i]);
+            const T tau = t - times_[i];
+            if (!derivatives)
+                return {q0 * detail::exp_rotation_vector(
+                                 detail::spline_piece_position(spline_coefficients_[i], tau)),
+                        {},
+                        {}};
+            const detail::SplinePiecePoint<T> p =
+                detail::spline_piece_point(spline_coefficients_[i], tau);
             const Quat<T> q = q0 * detail::exp_rotation_vector(p.r);
-            if (!derivatives) return {q, {}, {}};
             return world_sample(q, detail::exp_jacobian_times(p.r, p.r_d),
                                 detail::exp_jacobian_times(p.r, p.r_dd) +
                                     detail::exp_jacobian_rate_term(p.r, p.r_d));
@@ -230,6 +269,19 @@ private:
     static TrackSample<T> world_sample(const Quat<T>& q, const Vec3<T>& body_velocity,
                                        const Vec3<T>& body_acceleration) {
         return {q, rotate(q, body_velocity), rotate(q, body_acceleration)};
+    }
+
+    // Per interval: the slerp between its keys with its constant part precomputed, and its
+    // constant angular velocity, slerp_angular_velocity / h.
+    void build_linear() {
+        const std::size_t n = keys_.size();
+        key_pieces_.reserve(n - 1);
+        rates_.reserve(n - 1);
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            key_pieces_.emplace_back(keys_[i], keys_[i + 1]);
+            rates_.push_back(slerp_angular_velocity(keys_[i], keys_[i + 1], SlerpPath::as_given) /
+                             (times_[i + 1] - times_[i]));
+        }
     }
 
     void build_squad() {
@@ -245,10 +297,23 @@ private:
                     keys_[i - 1], keys_[i], keys_[i + 1], times_[i] - times_[i - 1],
                     times_[i + 1] - times_[i]);
         }
+        // Per interval: the two inner slerps of squad and their constant rotation vectors.
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            key_pieces_.emplace_back(keys_[i], keys_[i + 1]);
+            control_pieces_.emplace_back(controls_[i], controls_[i + 1]);
+            squad_key_turns_.push_back(
+                detail::geodesic_rotation_vector_between(keys_[i], keys_[i + 1]));
+            squad_control_turns_.push_back(
+                detail::geodesic_rotation_vector_between(controls_[i], controls_[i + 1]));
+        }
     }
 
     void build_spline() {
         spline_ = detail::solve_spline_rates(times_, keys_, options_.spline);
+        for (std::size_t i = 0; i + 1 < keys_.size(); ++i)
+            spline_coefficients_.push_back(detail::spline_piece_coefficients(
+                spline_.theta[i], spline_.start_rate[i], spline_.end_rate[i],
+                T(times_[i + 1] - times_[i])));
         const SplineSolveReport<T>& r = spline_.report;
         if (!r.converged && options_.on_nonconvergence == OnNonConvergence::throw_error)
             throw invalid_input(detail::describe(
@@ -266,6 +331,13 @@ private:
     std::vector<Quat<T>> keys_;
     std::vector<Quat<T>> controls_;
     detail::SplineRates<T> spline_;
+    // What sampling needs per interval i = [t_i, t_{i+1}], computed once from the keys:
+    std::vector<detail::SlerpPiece<T>> key_pieces_;     // linear, squad: slerp q_i → q_{i+1}
+    std::vector<Vec3<T>> rates_;                        // linear: its angular velocity
+    std::vector<detail::SlerpPiece<T>> control_pieces_; // squad: slerp s_i → s_{i+1}
+    std::vector<Vec3<T>> squad_key_turns_;              // squad: rotation vector q_i⁻¹ q_{i+1}
+    std::vector<Vec3<T>> squad_control_turns_;          // squad: rotation vector s_i⁻¹ s_{i+1}
+    std::vector<detail::SplinePieceCoefficients<T>> spline_coefficients_; // cubic_spline
 };
 
 } // namespace orient

@@ -195,14 +195,37 @@ struct SplinePiecePoint {
     Vec3<T> r, r_d, r_dd;
 };
 
+/// The cubic of one interval in the power basis, r(τ) = c1 τ + c2 τ² + c3 τ³ (c1 = v0): the part
+/// of spline_piece_point that does not depend on τ, computed once per interval by RotationTrack.
+template<Scalar T>
+struct SplinePieceCoefficients {
+    Vec3<T> c1, c2, c3;
+};
+
+template<Scalar T>
+inline SplinePieceCoefficients<T> spline_piece_coefficients(const Vec3<T>& theta, const Vec3<T>& v0,
+                                                            const Vec3<T>& v1, const T& h) {
+    return {v0, (T(3) * theta - T(2) * h * v0 - h * v1) / (h * h),
+            (T(-2) * theta + h * v0 + h * v1) / (h * h * h)};
+}
+
+/// r, r′, r″ at τ from the interval's coefficients.
+template<Scalar T>
+inline SplinePiecePoint<T> spline_piece_point(const SplinePieceCoefficients<T>& c, const T& tau) {
+    return {((c.c3 * tau + c.c2) * tau + c.c1) * tau,
+            (T(3) * c.c3 * tau + T(2) * c.c2) * tau + c.c1, T(6) * c.c3 * tau + T(2) * c.c2};
+}
+
+/// r at τ only (the rotation without its derivatives): the first member of spline_piece_point.
+template<Scalar T>
+inline Vec3<T> spline_piece_position(const SplinePieceCoefficients<T>& c, const T& tau) {
+    return ((c.c3 * tau + c.c2) * tau + c.c1) * tau;
+}
+
 template<Scalar T>
 inline SplinePiecePoint<T> spline_piece_point(const Vec3<T>& theta, const Vec3<T>& v0,
                                               const Vec3<T>& v1, const T& h, const T& tau) {
-    // r = c1 τ + c2 τ² + c3 τ³.
-    const Vec3<T> c2 = (T(3) * theta - T(2) * h * v0 - h * v1) / (h * h);
-    const Vec3<T> c3 = (T(-2) * theta + h * v0 + h * v1) / (h * h * h);
-    return {((c3 * tau + c2) * tau + v0) * tau, (T(3) * c3 * tau + T(2) * c2) * tau + v0,
-            T(6) * c3 * tau + T(2) * c2};
+    return spline_piece_point(spline_piece_coefficients(theta, v0, v1, h), tau);
 }
 
 } // namespace detail

@@ -31,6 +31,7 @@
 
 #include "../exp_map_jacobians.hpp"
 #include "../interpolate.hpp"
+#include "slerp_piece.hpp"
 
 namespace orient {
 
@@ -86,17 +87,16 @@ struct SquadPieceDerivatives {
     Vec3<T> body_acceleration; // per unit u²
 };
 
-/// Differentiates squad(q1, q2, s1, s2, u) exactly (see the file comment). Preconditions: unit
-/// inputs, q1·q2 ≥ 0 (hemisphere-aligned keys), the control points within a quarter turn of
-/// their keys (so that the geodesic from A(u) to B(u) stays short of 2π).
+/// The derivatives of squad_piece_derivatives from the interval's precomputed parts: the slerps
+/// A(u) = key.at(u) and B(u) = control.at(u) (SlerpPiece of q1 → q2 and s1 → s2) and their
+/// constant rotation vectors phi = geodesic_rotation_vector_between(q1, q2) and sigma (s1, s2).
+/// The same operations as the form below, so the same bits.
 template<Scalar T>
-inline SquadPieceDerivatives<T> squad_piece_derivatives(const Quat<T>& q1, const Quat<T>& q2,
-                                                        const Quat<T>& s1, const Quat<T>& s2,
-                                                        const T& u) {
-    const Vec3<T> phi = geodesic_rotation_vector_between(q1, q2);   // ω_A, α_A = 0
-    const Vec3<T> sigma = geodesic_rotation_vector_between(s1, s2); // ω_B, α_B = 0
-    const Quat<T> a = slerp(q1, q2, u, SlerpPath::as_given);
-    const Quat<T> b = slerp(s1, s2, u, SlerpPath::as_given);
+inline SquadPieceDerivatives<T>
+squad_piece_derivatives(const SlerpPiece<T>& key, const SlerpPiece<T>& control, const Vec3<T>& phi,
+                        const Vec3<T>& sigma, const T& u) {
+    const Quat<T> a = key.at(u);
+    const Quat<T> b = control.at(u);
     const Quat<T> c = conjugate(a) * b;
     const Vec3<T> psi = geodesic_rotation_vector(c);
     // C = A⁻¹B: ω_C = ω_B − R_Cᵀ ω_A, α_C = −(R_Cᵀ ω_A) × ω_C (α_A = α_B = 0).
@@ -114,9 +114,21 @@ inline SquadPieceDerivatives<T> squad_piece_derivatives(const Quat<T>& q1, const
     const Vec3<T> e_dd = g_dd * psi + T(2) * g_d * psi_d + g * psi_dd;
     const Vec3<T> w_e = exp_jacobian_times(e, e_d);
     const Vec3<T> a_e = exp_jacobian_times(e, e_dd) + exp_jacobian_rate_term(e, e_d);
-    // p = A ⊗ E.
+    // p = A ⊗ E; its rotation as interpolate.hpp's squad computes it: slerp(A, B, g).
     const Vec3<T> phi_in_e = rotate(conjugate(exp_rotation_vector(e)), phi);
-    return {squad(q1, q2, s1, s2, u), phi_in_e + w_e, a_e + cross(phi_in_e, w_e)};
+    return {slerp(a, b, g, SlerpPath::as_given), phi_in_e + w_e, a_e + cross(phi_in_e, w_e)};
+}
+
+/// Differentiates squad(q1, q2, s1, s2, u) exactly (see the file comment). Preconditions: unit
+/// inputs, q1·q2 ≥ 0 (hemisphere-aligned keys), the control points within a quarter turn of
+/// their keys (so that the geodesic from A(u) to B(u) stays short of 2π).
+template<Scalar T>
+inline SquadPieceDerivatives<T> squad_piece_derivatives(const Quat<T>& q1, const Quat<T>& q2,
+                                                        const Quat<T>& s1, const Quat<T>& s2,
+                                                        const T& u) {
+    return squad_piece_derivatives(SlerpPiece<T>(q1, q2), SlerpPiece<T>(s1, s2),
+                                   geodesic_rotation_vector_between(q1, q2),
+                                   geodesic_rotation_vector_between(s1, s2), u);
 }
 
 } // namespace detail

@@ -11,8 +11,6 @@ target_link_libraries(accuracy PRIVATE orient::orient orient_project_flags Eigen
 # glm's gtx extensions (extractEulerAngle*) are experimental in glm's terms.
 target_compile_definitions(accuracy PRIVATE GLM_ENABLE_EXPERIMENTAL GLM_FORCE_SILENT_WARNINGS)
 
-# speed: Google Benchmark timings of the same conversions (to be added).
-
 # speed: Google Benchmark timings of orient's scalar and batch operations against Eigen and glm
 # (run through scripts/bench.sh, which prints the table). Not a test: CTest only runs it for a
 # moment (speed_smoke) so that CI builds and exercises it.

@@ -4,7 +4,8 @@
 
 namespace orient::bench {
 void register_quaternion_float() {
-    for (const std::size_t n : {std::size_t(65536), std::size_t(4000000)}) {
+    // 2048 elements (float: 96 KB of quaternion arrays, in L2): the batch kernels' compute limit.
+    for (const std::size_t n : {std::size_t(2048), std::size_t(65536), std::size_t(4000000)}) {
         quaternion_ops<float>(n);
     }
 }

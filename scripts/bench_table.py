@@ -5,7 +5,10 @@ Benchmarks are named <op>/<library>/<scalar>/<N>. For every name the fastest rep
 (real time: the multi-threaded runs' CPU time counts one thread only). Printed, as Markdown:
   1. scalar ops: orient's loop vs Eigen's and glm's, ns per element and ratios (< 1: orient faster);
   2. batch kernels: the faster of orient_batch and orient_soa, ns and cycles per element (clock
-     from the dependent-add chain clock_add_chain/cpu/int64/100000), the compute-limit goal,
+     from the dependent-add chain clock_add_chain/cpu/int64/100000); for float also the cycles
+     per element at N = 2048 (arrays in L1/L2: the compute limit, which N = 65536 (3 MB of
+     arrays, beyond a 1 MB L2) mixes with L3 bandwidth; the kernels are branch-free, so the
+     small N does not flatter them as it does branchy scalar code), the compute-limit goal,
      speed-up over orient's scalar loop and of two threads over one, and at N = 4,000,000 the
      fraction of the measured STREAM bandwidth (the larger of copy and triad, same scalar);
   3. the reference measurements (clock, STREAM).
@@ -92,7 +95,7 @@ def main(path):
     print("|---|---|---|---|---|---|---|---|---|")
     for op, scalar, n in ops:
         o, e, g = ns(op, "orient", scalar, n), ns(op, "eigen", scalar, n), ns(op, "glm", scalar, n)
-        if o is None:
+        if o is None or n == 2048:
             continue
         peers = [x for x in (e, g) if x is not None]
         ok = "–" if not peers else ("yes" if o <= min(peers) else "no")
@@ -101,10 +104,12 @@ def main(path):
     print()
     print("Batch kernels (orient/batch.hpp; best of array-of-structures and structure-of-arrays)")
     print()
-    print("| op | scalar | N | layout | ns/elem | cycles/elem | goal (cycles, float) |"
-          " × scalar loop | 2 threads × 1 | % of STREAM |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| op | scalar | N | layout | ns/elem | cycles/elem | cycles/elem at N = 2048 |"
+          " goal (cycles, float) | × scalar loop | 2 threads × 1 | % of STREAM |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for op, scalar, n in ops:
+        if n == 2048:
+            continue
         cands = [(ns(op, lib, scalar, n), lib) for lib in ("orient_batch", "orient_soa")
                  if ns(op, lib, scalar, n) is not None]
         if not cands:
@@ -114,15 +119,19 @@ def main(path):
         mt = ns(op, "orient_soa_mt2", scalar, n)
         soa = ns(op, "orient_soa", scalar, n)
         cycles = b * ghz if ghz else None
+        small = [ns(op, l, scalar, 2048) for l in ("orient_batch", "orient_soa")
+                 if ns(op, l, scalar, 2048) is not None]
+        c_small = min(small) * ghz if (small and ghz) else None
         goal = CYCLE_GOALS.get(op)
         goal_txt = "–"
-        if goal is not None and scalar == "float":
-            goal_txt = f"{goal:g} ({'met' if cycles is not None and cycles <= 1.5 * goal else 'not met'})"
+        judged = c_small if c_small is not None else cycles
+        if goal is not None and scalar == "float" and n == 65536:
+            goal_txt = f"{goal:g} ({'met' if judged is not None and judged <= 1.5 * goal else 'not met'})"
         frac = None
         if n == 4000000 and scalar in stream:
             frac = 100.0 * per[(op, lib, scalar, n)][1] / stream[scalar]
         print(f"| {op} | {scalar} | {n} | {lib.replace('orient_', '')} | {fmt(b)} | "
-              f"{fmt(cycles)} | {goal_txt} | {fmt(o / b if o else None)} | "
+              f"{fmt(cycles)} | {fmt(c_small) if n == 65536 else '–'} | {goal_txt} | {fmt(o / b if o else None)} | "
               f"{fmt(soa / mt if (mt and soa) else None)} | {fmt(frac, 0)} |")
     print()
     euler = []

@@ -33,6 +33,10 @@ constexpr bool contraction_possible = true;
 constexpr bool contraction_possible = false;
 #endif
 
+/// Whether batch::to_euler has its vectorised kernel for T.
+template<class T>
+constexpr bool detail_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
+
 template<class T>
 bool same_bits(const T& a, const T& b) {
     if (a != a && b != b) return true; // both NaN
@@ -478,28 +482,99 @@ TYPED_TEST(BatchTest, AxisAngleAndRotationVectorEqualScalar) {
     }
 }
 
-TYPED_TEST(BatchTest, EulerBothWaysEqualScalarInEverySequence) {
+// to_euler: float and double have their own vectorised kernel (orient/batch/euler.hpp), which
+// computes the middle angle by another formula: it equals the scalar to_euler within a few ulps,
+// and its lock decision may differ only within rounding of the threshold (then the two results
+// are the same rotation within the lock tolerance). Every batch result is also checked as a
+// rotation against the input in 50 digits: within the core's conversion bound. Other types, and
+// to_quat, are the scalar functions element by element: the same bits.
+template<class T>
+void expect_euler_matches_scalar(const std::array<T, 3>& got, bool got_locked,
+                                 const orient::EulerResult<T>& scalar, const Quat<T>& q,
+                                 const EulerSequence& s, std::size_t i, double& worst_ulps,
+                                 double& worst_eps) {
+    const Quat<T> back = orient::to_quat(orient::EulerAngles<T>(s, got));
+    // The rotation of the angles against the input, in 50 digits (to_quat's own error included).
+    const double err = orient::test::error_in_eps(back, q);
+    worst_eps = std::max(worst_eps, err);
+    if (got_locked == scalar.gimbal_lock) {
+        EXPECT_LE(err, orient::test::conversion_bound<T>() + (got_locked ? 2.0 : 0.0))
+            << s << " element " << i << ": " << q;
+    } else {
+        // Decided differently at the threshold: the same rotation within the lock tolerance.
+        EXPECT_LE(err, 2.0 + orient::test::conversion_bound<T>()) << s << " element " << i;
+        return;
+    }
+    if (!detail_vectorised<T>) {
+        expect_same(got, scalar.angles.angles, s.name().c_str(), i);
+        return;
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+        const double u = double(ulps_apart(got[k], scalar.angles.angles[k], orient::pi<T>()));
+        worst_ulps = std::max(worst_ulps, u);
+        EXPECT_LE(u, 4.0) << s << " element " << i << " angle " << k << ": " << got[k] << " vs "
+                          << scalar.angles.angles[k];
+    }
+}
+
+TYPED_TEST(BatchTest, EulerBothWaysMatchScalarInEverySequence) {
     using T = TypeParam;
     const auto q = test_quats<T>(std::is_floating_point_v<T> ? 200 : 10, 16);
     QuatArrays<T> sq(q);
     std::vector<T> e0(q.size()), e1(q.size()), e2(q.size());
+    double worst_ulps = 0, worst_eps = 0;
     for (const EulerSequence& s : orient::seq::all) {
         std::vector<std::array<T, 3>> angles(q.size());
-        std::unique_ptr<bool[]> locked(new bool[q.size()]);
+        std::unique_ptr<bool[]> locked(new bool[q.size()]), slocked(new bool[q.size()]);
         batch::to_euler<T>(q, s, std::span(angles), std::span(locked.get(), q.size()));
-        batch::to_euler<T>(sq.view(), s, batch::EulerAnglesSoA<T>(e0, e1, e2));
+        batch::to_euler<T>(sq.view(), s, batch::EulerAnglesSoA<T>(e0, e1, e2),
+                           std::span(slocked.get(), q.size()));
         std::vector<Quat<T>> back(q.size());
         batch::to_quat<T>(angles, s, std::span(back));
         QuatArrays<T> sback(q.size());
         batch::to_quat<T>(batch::EulerAnglesSoA<const T>(e0, e1, e2), s, sback.view());
         for (std::size_t i = 0; i < q.size(); ++i) {
             const orient::EulerResult<T> r = orient::to_euler(q[i], s);
-            expect_same(angles[i], r.angles.angles, s.name().c_str(), i);
-            EXPECT_EQ(locked[i], r.gimbal_lock) << s << " element " << i;
+            expect_euler_matches_scalar(angles[i], locked[i], r, q[i], s, i, worst_ulps, worst_eps);
+            // The two layouts run the same kernel: the same bits.
             expect_same(std::array<T, 3>{e0[i], e1[i], e2[i]}, angles[i], "to_euler SoA", i);
-            expect_same(back[i], orient::to_quat(r.angles), "to_quat(euler)", i);
+            EXPECT_EQ(slocked[i], locked[i]) << s << " element " << i;
+            expect_same(back[i], orient::to_quat(orient::EulerAngles<T>(s, angles[i])),
+                        "to_quat(euler)", i);
             expect_same(sback.view()[i], back[i], "to_quat(euler) SoA", i);
         }
+    }
+    std::cout << "[ measured ] batch to_euler vs scalar: worst " << worst_ulps
+              << " ulps of pi per angle; as a rotation vs the input (50 digits): worst "
+              << worst_eps << " eps\n";
+}
+
+// Quaternions far from unit length (outside the vectorised kernel's range, recomputed by the
+// scalar path) and inside it, mixed in one array: each element as the scalar to_euler of it.
+TYPED_TEST(BatchTest, EulerOfQuaternionsOfAnyScale) {
+    using T = TypeParam;
+    if constexpr (std::is_floating_point_v<T>) {
+        const auto base = test_quats<T>(64, 21);
+        const T scales[] = {T(1),
+                            T(1e-30),
+                            T(1e30),
+                            T(3e-19),
+                            T(7e18),
+                            T(1e-10),
+                            T(1e10),
+                            T(0.25),
+                            std::numeric_limits<T>::min() * T(64),
+                            std::numeric_limits<T>::max() / T(64)};
+        std::vector<Quat<T>> q;
+        for (std::size_t i = 0; i < base.size(); ++i)
+            q.push_back(base[i] * scales[i % std::size(scales)]);
+        std::vector<std::array<T, 3>> a(q.size());
+        std::unique_ptr<bool[]> locked(new bool[q.size()]);
+        batch::to_euler<T>(q, orient::seq::ZYX, std::span(a), std::span(locked.get(), q.size()));
+        double worst_ulps = 0, worst_eps = 0;
+        for (std::size_t i = 0; i < q.size(); ++i)
+            expect_euler_matches_scalar(a[i], locked[i], orient::to_euler(q[i], orient::seq::ZYX),
+                                        q[i], orient::seq::ZYX, i, worst_ulps, worst_eps);
     }
 }
 

@@ -160,47 +160,6 @@ inline bool squared_norm_is_safe(const T& n2) {
     return n2 >= T(4) * (lo * lo) && n2 <= hi * hi;
 }
 
-/// atan2(y, x) for float arguments, computed in double and rounded once to float: within
-/// 0.5 ulp plus about 2^−30 ulp of the exact value (correctly rounded but for near-ties; glibc's
-/// atan2f errs by up to 1.5 ulp), and about twice as fast. The ratio is reduced about the nearest
-/// multiple kπ/16 by one division, r = (n − t·d)/(d + t·n) with t = tan(kπ/16), n ≤ d the two
-/// magnitudes, so |r| ≤ tan(π/32), and atan(r) is its Taylor series to r⁹ (the first term left
-/// out is below 2^−36 relative). Signed zeros as std::atan2 (atan2(±0, −0) = ±π); NaN in gives
-/// NaN out; both arguments infinite give NaN (std::atan2: an odd multiple of π/4).
-inline float atan2_float(float y, float x) {
-    const double ax = x < 0.0f ? -double(x) : double(x), ay = y < 0.0f ? -double(y) : double(y);
-    const bool swap = ay > ax;
-    const double n = swap ? ax : ay, d = swap ? ay : ax; // 0 ≤ n ≤ d
-    // k: the multiple of π/16 nearest atan(n/d), from n/d against tan((2k + 1)π/32).
-    const int k = int(n > 0.09849140335716425 * d) + int(n > 0.30334668360734239 * d) +
-                  int(n > 0.53451113595079160 * d) + int(n > 0.82067879082866033 * d);
-    constexpr double tk[5] = {0.0, 0.19891236737965800691, 0.41421356237309504880,
-                              0.66817863791929891999, 1.0};
-    constexpr double ck[5] = {0.0, 0.19634954084936207740, 0.39269908169872415481,
-                              0.58904862254808623221, 0.78539816339744830962};
-    const double t = tk[k];
-    const double num = k == 0 ? n : n - t * d, den = k == 0 ? d : d + t * n;
-    const double r = den == 0.0 ? num : num / den; // 0/0 → 0 (both zero); NaN stays NaN
-    const double r2 = r * r;
-    const double p = r + r * r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9))));
-    double a = ck[k] + p;                                // atan(n/d) in [0, π/4]
-    if (swap) a = 1.57079632679489661923 - a;            // atan(ay/ax) in [0, π/2]
-    if (std::signbit(x)) a = 3.14159265358979323846 - a; // x < 0 or x = −0
-    return static_cast<float>(std::signbit(y) ? -a : a);
-}
-
-/// atan2(y, x) as orient's conversions take it: atan2_float for float (more accurate than
-/// std::atan2 there, and faster), std::atan2 through ADL for every other scalar.
-template<Scalar T>
-inline T atan2_rounded(const T& y, const T& x) {
-    if constexpr (std::is_same_v<T, float>) {
-        return atan2_float(y, x);
-    } else {
-        using std::atan2;
-        return atan2(y, x);
-    }
-}
-
 } // namespace detail
 
 /// Square of x.

@@ -23,10 +23,13 @@ inline void convert_each(std::string_view call, std::span<const In> in, std::spa
     check_sizes(call, in.size(), out.size());
     const In* pi = in.data();
     Out* po = out.data();
-    run(policy, in.size(), [=](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = convert(pi[i]);
-    });
+    run(
+        policy, in.size(),
+        [=](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+                po[i] = convert(pi[i]);
+        },
+        detail::costly_elements_per_thread);
 }
 
 } // namespace detail

@@ -50,6 +50,11 @@ struct Parameter {
     T operator[](std::size_t i) const { return values ? values[i] : constant; }
 };
 
+/// The automatic minimum chunk per thread of an element type (orient/batch/loop.hpp): the cheap
+/// one but for the accurate slerp (specialised below).
+template<template<class> class Element>
+inline constexpr std::size_t elements_per_thread = cheap_elements_per_thread;
+
 /// How the kernels below call an element type E<T>: `E<T>::at(a, b, t)` with one t per pair, or
 /// `E<T>(t)` once per batch (precomputing what depends on t only) then `e(a, b)` for each pair.
 template<Scalar T, template<class> class Element>
@@ -62,19 +67,22 @@ inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
     const Quat<T>* pa = a.data();
     const Quat<T>* pb = b.data();
     Quat<T>* po = out.data();
-    run(policy, a.size(), [=](std::size_t begin, std::size_t end) {
-        if (t.values) {
-            const T* pt = t.values;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = begin; i < end; ++i)
-                po[i] = Element<T>::at(pa[i], pb[i], pt[i]);
-        } else {
-            const Element<T> element(t.constant);
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = begin; i < end; ++i)
-                po[i] = element(pa[i], pb[i]);
-        }
-    });
+    run(
+        policy, a.size(),
+        [=](std::size_t begin, std::size_t end) {
+            if (t.values) {
+                const T* pt = t.values;
+                ORIENT_BATCH_INDEPENDENT
+                for (std::size_t i = begin; i < end; ++i)
+                    po[i] = Element<T>::at(pa[i], pb[i], pt[i]);
+            } else {
+                const Element<T> element(t.constant);
+                ORIENT_BATCH_INDEPENDENT
+                for (std::size_t i = begin; i < end; ++i)
+                    po[i] = element(pa[i], pb[i]);
+            }
+        },
+        elements_per_thread<Element>);
 }
 
 template<Scalar T, template<class> class Element>
@@ -87,25 +95,28 @@ inline void interpolate_soa(std::string_view call, const QuatSoA<const T>& a,
     const T *ax = a.x.data(), *ay = a.y.data(), *az = a.z.data(), *aw = a.w.data();
     const T *bx = b.x.data(), *by = b.y.data(), *bz = b.z.data(), *bw = b.w.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    run(policy, a.size(), [=](std::size_t begin, std::size_t end) {
-        if (const T* pt = t.values) {
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = begin; i < end; ++i) {
-                const Quat<T> q =
-                    Element<T>::at(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
-                                   Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]), pt[i]);
-                ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+    run(
+        policy, a.size(),
+        [=](std::size_t begin, std::size_t end) {
+            if (const T* pt = t.values) {
+                ORIENT_BATCH_INDEPENDENT
+                for (std::size_t i = begin; i < end; ++i) {
+                    const Quat<T> q =
+                        Element<T>::at(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
+                                       Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]), pt[i]);
+                    ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+                }
+            } else {
+                const Element<T> element(t.constant);
+                ORIENT_BATCH_INDEPENDENT
+                for (std::size_t i = begin; i < end; ++i) {
+                    const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
+                                              Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]));
+                    ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+                }
             }
-        } else {
-            const Element<T> element(t.constant);
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = begin; i < end; ++i) {
-                const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
-                                          Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]));
-                ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-            }
-        }
-    });
+        },
+        elements_per_thread<Element>);
 }
 
 template<Scalar T>
@@ -206,6 +217,8 @@ struct SlerpElement {
         return at(a, b, t);
     }
 };
+template<>
+inline constexpr std::size_t elements_per_thread<SlerpElement> = costly_elements_per_thread;
 
 } // namespace detail
 

@@ -27,20 +27,25 @@
 namespace orient::batch {
 
 /// Execution policy of a batch call: `threads` = 1 (the default) runs on the calling thread;
-/// `parallel(n)` splits the elements into n contiguous chunks, runs n − 1 of them on new
-/// std::threads and one on the calling thread, and returns when all are done. Each element is
+/// `parallel(n)` splits the elements into up to n contiguous chunks, runs all but one of them on
+/// new std::threads and one on the calling thread, and returns when all are done. Each element is
 /// computed by the same code either way, so the results are bit for bit those of one thread,
 /// except where the compiler contracts multiply-adds into FMA (-march=native, -mfma): then the
 /// vector loop and its scalar remainder may round an element differently by an ulp, and chunk
 /// edges decide which of the two computes it (-ffp-contract=off restores bit equality).
-/// Arrays below `min_elements_per_thread` per thread use fewer threads (thread start-up costs
-/// about 10–50 µs, the time of some 10⁴ elements of the cheap kernels).
+/// A thread costs some 10–50 µs to start, so each chunk gets at least `min_elements_per_thread`
+/// elements (fewer threads for smaller arrays). 0, the default, lets each kernel choose by its
+/// cost per element: detail::cheap_elements_per_thread (2^18) for the kernels of a few cycles per
+/// element (products, rotations, matrices, normalize, nlerp, fast slerp), for which two threads
+/// pay only on large arrays (and, memory-bound, not much even then), and
+/// detail::costly_elements_per_thread (2^12) for those of tens of cycles or more (Euler angles,
+/// accurate slerp, axis-angle and rotation vectors).
 struct parallel {
     unsigned threads = 1;
-    std::size_t min_elements_per_thread = 16384;
+    std::size_t min_elements_per_thread = 0;
 
     constexpr parallel() = default;
-    constexpr explicit parallel(unsigned n, std::size_t min_per_thread = 16384)
+    constexpr explicit parallel(unsigned n, std::size_t min_per_thread = 0)
         : threads(n == 0 ? 1 : n), min_elements_per_thread(min_per_thread) {}
 
     /// std::thread::hardware_concurrency() threads (at least 1).
@@ -52,14 +57,19 @@ struct parallel {
 
 namespace detail {
 
-/// Calls kernel(begin, end) on [0, n) split as `policy` says. Chunk edges are multiples of 64
-/// elements so that no two threads write the same cache line of a float or double array.
-/// An exception thrown by a chunk is rethrown here after every thread has joined.
+/// Calls kernel(begin, end) on [0, n) split as `policy` says (`automatic_per_thread`: the
+/// kernel's own minimum chunk, for policy.min_elements_per_thread = 0). Chunk edges are multiples
+/// of 64 elements so that no two threads write the same cache line of a float or double array. An
+/// exception thrown by a chunk is rethrown here after every thread has joined.
+inline constexpr std::size_t cheap_elements_per_thread = std::size_t(1) << 18;
+inline constexpr std::size_t costly_elements_per_thread = std::size_t(1) << 12;
+
 template<class Kernel>
-inline void run(const parallel& policy, std::size_t n, const Kernel& kernel) {
+inline void run(const parallel& policy, std::size_t n, const Kernel& kernel,
+                std::size_t automatic_per_thread = cheap_elements_per_thread) {
     std::size_t threads = policy.threads;
     const std::size_t per =
-        policy.min_elements_per_thread == 0 ? 1 : policy.min_elements_per_thread;
+        policy.min_elements_per_thread == 0 ? automatic_per_thread : policy.min_elements_per_thread;
     threads = std::min(threads, std::max<std::size_t>(1, n / per));
     if (threads <= 1) {
         kernel(std::size_t(0), n);

@@ -5,6 +5,7 @@
 // Angles in radians.
 #pragma once
 
+#include "../detail/atan2.hpp"
 #include "../axis_angle.hpp"
 #include "../euler.hpp"
 #include "../quaternion.hpp"

@@ -12,6 +12,7 @@
 // of the quaternion's components.
 #pragma once
 
+#include "../detail/atan2.hpp"
 #include "../euler.hpp"
 #include "axis_angle.hpp"
 

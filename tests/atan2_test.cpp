@@ -1,0 +1,199 @@
+// tests/atan2_test.cpp: orient/detail/atan2.hpp, the atan2 that orient's conversions and batch
+// kernels call for float and double, against a 50-digit atan2 of the same arguments (every
+// quadrant, ratios from 1e-30 to 1e30, subnormal and huge arguments, and the hard points of the
+// method: ratios at and around its fixed points and switching points, y = ±x), against
+// std::atan2 at the special values, and its symmetries.
+#include "support/orient_test.hpp"
+
+#include <orient/detail/atan2.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace {
+
+using orient::test::Ref;
+
+/// The distance from x to the exact value r in units of the last place of T at r.
+template<class T>
+double ulps_from(T x, const Ref& r) {
+    using std::abs;
+    const T rt = static_cast<T>(r);
+    const T up = std::nextafter(std::abs(rt), std::numeric_limits<T>::infinity());
+    const Ref ulp = Ref(up) - Ref(std::abs(rt));
+    return static_cast<double>(abs(Ref(x) - r) / ulp);
+}
+
+/// A value with a random sign, a random binary exponent in [lo, hi] and random significand bits.
+template<class T>
+T random_value(std::mt19937_64& rng, int lo, int hi) {
+    using L = std::numeric_limits<T>;
+    std::uniform_int_distribution<int> e(std::max(lo, L::min_exponent - L::digits),
+                                         std::min(hi, L::max_exponent - 1));
+    std::uniform_real_distribution<T> m(T(1), T(2));
+    const T v = std::ldexp(m(rng), e(rng));
+    return (rng() & 1) ? -v : v;
+}
+
+template<class T>
+T atan2_of(T y, T x) {
+    return orient::detail::atan2_rounded(y, x);
+}
+
+/// The measured bound of each type (ulps of the result): float is rounded once from double, so
+/// within half an ulp plus the double's own error; double is compensated (file comment).
+template<class T>
+double ulp_bound() {
+    return std::is_same_v<T, float> ? 0.5 + 1e-6 : 0.6;
+}
+
+template<class T>
+class Atan2 : public ::testing::Test {};
+using Builtins = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(Atan2, Builtins);
+
+/// Pairs (y, x): random over the quadrants and exponents, and the method's hard points.
+template<class T>
+std::vector<std::pair<T, T>> atan2_inputs(int count) {
+    std::mt19937_64 rng(20261213);
+    std::vector<std::pair<T, T>> v;
+    for (int i = 0; i < count; ++i) {
+        const int spread = i % 4 == 0 ? 100 : (i % 4 == 1 ? 8 : 1);
+        const int base = static_cast<int>(rng() % 200) - 100;
+        const T y = random_value<T>(rng, base - spread, base + spread);
+        const T x = i % 97 == 0 ? std::numeric_limits<T>::denorm_min() * T(3)
+                                : random_value<T>(rng, base - spread, base + spread);
+        v.emplace_back(y, x);
+    }
+    // Ratios at, just beside and around the fixed points and switching points of both types'
+    // reductions, and y = ±x, each in all four quadrants and at three scales.
+    const double points[] = {0.1,
+                             0.3,
+                             0.535,
+                             0.82,
+                             51.0 / 256,
+                             53.0 / 128,
+                             171.0 / 256,
+                             1.0,
+                             0.09849140335716425,
+                             0.30334668360734239,
+                             0.53451113595079160,
+                             0.82067879082866033,
+                             0.19891236737965800691,
+                             0.41421356237309504880,
+                             0.66817863791929891999};
+    std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
+    for (double p : points)
+        for (int j = 0; j < 40; ++j) {
+            const T d = random_value<T>(rng, -3, 3);
+            T n = static_cast<T>(std::abs(d) * p);
+            if (j % 4 == 1) n = std::nextafter(n, T(0));
+            if (j % 4 == 2) n = std::nextafter(n, T(10));
+            if (j % 4 == 3) n = static_cast<T>(std::abs(d) * p * (1 + jitter(rng)));
+            const T scale = j < 13 ? T(1) : (j < 26 ? T(1e-30) : T(1e30));
+            const T sy = (j & 1) ? T(-1) : T(1), sx = (j & 2) ? T(-1) : T(1);
+            v.emplace_back(sy * n * scale, sx * std::abs(d) * scale);
+            v.emplace_back(sy * std::abs(d) * scale, sx * n * scale); // the swapped octant
+        }
+    return v;
+}
+
+TYPED_TEST(Atan2, WithinItsBoundOfTheTrueValue) {
+    using T = TypeParam;
+    const auto inputs = atan2_inputs<T>(orient::test::sweep_count(200000));
+    double worst = 0, worst_std = 0;
+    for (const auto& [y, x] : inputs) {
+        using boost::multiprecision::atan2;
+        const Ref exact = atan2(Ref(y), Ref(x));
+        const T got = atan2_of(y, x);
+        const double e = ulps_from(got, exact);
+        worst = std::max(worst, e);
+        worst_std = std::max(worst_std, ulps_from(std::atan2(y, x), exact));
+        ASSERT_LE(e, ulp_bound<T>()) << "atan2(" << y << ", " << x << ") = " << got;
+    }
+    std::cout << "[ measured ] orient atan2 (" << (std::is_same_v<T, float> ? "float" : "double")
+              << "): worst " << worst << " ulp over " << inputs.size()
+              << " pairs; std::atan2 on the same: " << worst_std << " ulp\n";
+}
+
+// The batch kernels' float atan2 (the compensated method in float, at twice atan2_float's vector
+// width): within 0.6 ulp for results above 2^−100 (1.5 ulp below), and the same special
+// values as std::atan2.
+TEST(Atan2CompensatedFloat, WithinItsBoundAndSpecialValues) {
+    const auto inputs = atan2_inputs<float>(orient::test::sweep_count(200000));
+    double worst = 0;
+    for (const auto& [y, x] : inputs) {
+        using boost::multiprecision::atan2;
+        const Ref exact = atan2(Ref(y), Ref(x));
+        const float got = orient::detail::atan2_compensated(y, x);
+        const double e = ulps_from(got, exact);
+        // Results below 2^−100, whose correction term is subnormal, round twice: within 1.5 ulp (of
+        // 2^−149 below 2^−126).
+        const bool subnormal = std::abs(got) < 0x1p-100f;
+        ASSERT_LE(e, subnormal ? 1.5 : 0.6) << "atan2(" << y << ", " << x << ") = " << got;
+        if (!subnormal) worst = std::max(worst, e);
+    }
+    std::cout << "[ measured ] orient atan2_compensated (float, results above 2^-100): worst "
+              << worst << " ulp over " << inputs.size() << " pairs\n";
+    using L = std::numeric_limits<float>;
+    const float specials[] = {
+        0.0f,     -0.0f,     1.0f,          -1.0f,         L::denorm_min(), -L::denorm_min(),
+        L::max(), -L::max(), L::infinity(), -L::infinity()};
+    for (float y : specials)
+        for (float x : specials) {
+            if (std::isinf(x) && std::isinf(y)) continue;
+            if (x != 0 && y != 0 && !std::isinf(x) && !std::isinf(y)) continue;
+            const float got = orient::detail::atan2_compensated(y, x), want = std::atan2(y, x);
+            EXPECT_EQ(got, want) << "atan2(" << y << ", " << x << ")";
+            EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ")";
+        }
+}
+
+// Signed zeros, infinities against finite values and NaN behave as std::atan2 (IEEE 754); both
+// arguments infinite give NaN (documented), where std::atan2 gives a multiple of π/4.
+TYPED_TEST(Atan2, SpecialValuesAsStdAtan2) {
+    using T = TypeParam;
+    using L = std::numeric_limits<T>;
+    const T inf = L::infinity();
+    const T specials[] = {T(0),     T(-0.0),   T(1), T(-1), L::denorm_min(), -L::denorm_min(),
+                          L::max(), -L::max(), inf,  -inf};
+    for (T y : specials)
+        for (T x : specials) {
+            const T got = atan2_of(y, x);
+            if (std::isinf(x) && std::isinf(y)) {
+                EXPECT_TRUE(std::isnan(got)) << y << ", " << x;
+                continue;
+            }
+            if (x != 0 && y != 0 && !std::isinf(x) && !std::isinf(y))
+                continue; // not special: within the bound (above), as std::atan2 need not be
+            const T want = std::atan2(y, x);
+            EXPECT_EQ(got, want) << "atan2(" << y << ", " << x << ")";
+            EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ")";
+        }
+    const T nan = L::quiet_NaN();
+    for (T v : specials) {
+        EXPECT_TRUE(std::isnan(atan2_of(nan, v)));
+        EXPECT_TRUE(std::isnan(atan2_of(v, nan)));
+    }
+}
+
+// atan2(−y, x) = −atan2(y, x) bit for bit (the Euler conversion's extrinsic lock case relies on
+// it), and the exact values: atan2(y, y) is π/4 rounded, atan2(y, −y) is 3π/4 rounded, atan2(0,
+// x < 0) is π rounded.
+TYPED_TEST(Atan2, OddInYAndExactAtTheDiagonals) {
+    using T = TypeParam;
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 5000; ++i) {
+        const T y = random_value<T>(rng, -40, 40), x = random_value<T>(rng, -40, 40);
+        const T a = atan2_of(y, x), b = atan2_of(-y, x);
+        ASSERT_EQ(a, -b) << y << ", " << x;
+        const T d = std::abs(y);
+        EXPECT_EQ(atan2_of(d, d), static_cast<T>(boost::math::constants::pi<Ref>() / 4)) << d;
+        EXPECT_EQ(atan2_of(d, -d), static_cast<T>(3 * boost::math::constants::pi<Ref>() / 4)) << d;
+    }
+    EXPECT_EQ(atan2_of(T(0), T(-1)), orient::pi<T>());
+}
+
+} // namespace

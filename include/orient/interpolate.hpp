@@ -14,6 +14,7 @@
 // - t outside [0, 1] extrapolates (the curve continued); no function clamps t.
 #pragma once
 
+#include "batch/select.hpp"
 #include "error.hpp"
 #include "exp_map_jacobians.hpp"
 #include "quaternion.hpp"
@@ -128,6 +129,24 @@ inline Quat<T> lerp(const Quat<T>& a, const Quat<T>& b, const T& t) {
     return a * (T(1) - t) + b * t;
 }
 
+namespace detail {
+/// nlerp's rare case, out of line so that nlerp's common path inlines (and vectorises its
+/// division): the blend n = (1 − t)·a + t·e, e = detail::path_end(a, b, path), has a squared
+/// norm that is not safe (n is zero, NaN, or so huge or tiny that |n|² over- or underflows).
+/// Throws for the zero quaternion; otherwise `out` = the scale-safe normalize(n).
+template<Scalar T>
+ORIENT_COLD void nlerp_rare(Quat<T>& out, const Quat<T>& a, const Quat<T>& b, const T& t,
+                            SlerpPath path) {
+    const Quat<T> e = path_end(a, b, path);
+    const Quat<T> n = a * (T(1) - t) + e * t;
+    if (!(max_abs(n) > T(0)))
+        throw invalid_input(detail::describe("nlerp of ", a, " and ", e, " at t = ", t,
+                                             " is the zero quaternion: the keys are opposite "
+                                             "quaternions (use SlerpPath::shortest or slerp)"));
+    out = normalize(n);
+}
+} // namespace detail
+
 /// Normalised lerp: normalise((1 − t)·a + t·e), e = b or −b as `path` says. A rotation for every
 /// t, on the same great circle as slerp but not at constant angular velocity (it agrees with slerp
 /// at t = 0, ½ and 1). Exact at t = 0 (returns a) and t = 1 (returns e). Precondition: unit a, b,
@@ -135,18 +154,41 @@ inline Quat<T> lerp(const Quat<T>& a, const Quat<T>& b, const T& t) {
 /// Throws invalid_input when the blend is the zero quaternion (a = −e at t = ½, possible only for
 /// `as_given` or `longest`; or |t| beyond about 1e16, where 1 − t rounds to −t and equal keys
 /// cancel): no rotation is defined there.
+/// Computed as n = (1 − t)·a + (±t)·b, the sign of e folded into the weight of b (the same numbers
+/// as with e itself: negation is exact), then n/|n|, each component divided by the plain square
+/// root of |n|² when that is safe; otherwise (zero, NaN, huge or tiny n) the scale-safe
+/// normalize, or the throw, of detail::nlerp_rare.
 template<Scalar T>
 inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
                      SlerpPath path = SlerpPath::shortest) {
-    const Quat<T> e = detail::path_end(a, b, path);
+    using std::sqrt;
     if (t == T(0)) return a;
-    if (t == T(1)) return e;
-    const Quat<T> n = a * (T(1) - t) + e * t;
-    if (!(max_abs(n) > T(0)))
-        throw invalid_input(detail::describe("nlerp of ", a, " and ", e, " at t = ", t,
-                                             " is the zero quaternion: the keys are opposite "
-                                             "quaternions (use SlerpPath::shortest or slerp)"));
-    return normalize(n);
+    const T d = dot(a, b);
+    // e = −b where detail::path_end takes −b. Only the weight of b depends on it (a select the
+    // compiler makes branch-free): were b itself chosen, the code after the choice would be
+    // duplicated for each sign, a branch on the sign of a·b that random keys mispredict half
+    // of the time.
+    const bool flip = path == SlerpPath::as_given  ? false
+                      : path == SlerpPath::longest ? !(d < T(0))
+                                                   : d < T(0);
+    const T tb = flip ? -t : t;
+    if (t == T(1)) return b * tb; // ±b exactly
+    const Quat<T> n = a * (T(1) - t) + b * tb;
+    const T n2 = dot(n, n);
+    const bool safe = detail::squared_norm_is_safe(n2);
+    if constexpr (std::is_floating_point_v<T>) {
+        // The division is done before the test (IEEE arithmetic: no trap on 0 or NaN) and the
+        // rare path overwrites it: one result, so the compiler can vectorise the division.
+        Quat<T> r = n / sqrt(n2);
+        if (!safe) [[unlikely]]
+            detail::nlerp_rare(r, a, b, t, path);
+        return r;
+    } else {
+        if (safe) return n / sqrt(n2);
+        Quat<T> r;
+        detail::nlerp_rare(r, a, b, t, path);
+        return r;
+    }
 }
 
 namespace detail {

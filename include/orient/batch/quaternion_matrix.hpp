@@ -30,9 +30,9 @@ namespace detail {
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE Mat3<T> quat_to_matrix(const Quat<T>& q) {
     using std::abs;
-    const T n2 = dot(q, q);
+    const T n2 = orient::detail::matrix_squared_norm(q);
     const bool near_unit = abs(n2 - T(1)) <= orient::detail::near_unit_half_width<T>();
-    const T s = select(near_unit, T(2) * (T(2) - n2), T(2) / n2);
+    const T s = select(near_unit, orient::detail::near_unit_matrix_scale(n2), T(2) / n2);
     return orient::detail::quat_matrix_scaled(q, s);
 }
 

@@ -26,15 +26,15 @@ ORIENT_BATCH_ALWAYS_INLINE T canonical_sign(const T& x, const T& y, const T& z, 
 }
 
 /// The largest-component candidate of a rotation matrix given by its nine elements (row by row),
-/// made canonical: ±4·q_k·q with q_k the largest of q's components and the sign of `canonical`,
-/// so that normalising it gives to_quat's result. Written without branches (all four candidates
-/// are formed and one is selected), so the scalar to_quat and the batch kernels share it: the
-/// choice is the one of Shepperd's method, in this order: w (trace ≥ every diagonal element), x
-/// (m00 ≥ m11, m22), y (m11 ≥ m22), z.
+/// before the sign rule: 4·q_k·q with q_k the largest of q's components (so its k-th component,
+/// 4·q_k², is the positive one). Written without branches (all four candidates are formed and
+/// one is selected), so the scalar to_quat and the batch kernels share it: the choice is the one
+/// of Shepperd's method, in this order: w (trace ≥ every diagonal element), x (m00 ≥ m11, m22),
+/// y (m11 ≥ m22), z.
 template<Scalar T>
-ORIENT_BATCH_ALWAYS_INLINE Quat<T> matrix_quat_candidate(const T& m00, const T& m01, const T& m02,
-                                                         const T& m10, const T& m11, const T& m12,
-                                                         const T& m20, const T& m21, const T& m22) {
+ORIENT_BATCH_ALWAYS_INLINE Quat<T>
+matrix_quat_candidate_unsigned(const T& m00, const T& m01, const T& m02, const T& m10, const T& m11,
+                               const T& m12, const T& m20, const T& m21, const T& m22) {
     using batch::detail::select;
     const T one(1);
     const T tr = m00 + m11 + m22;
@@ -51,8 +51,31 @@ ORIENT_BATCH_ALWAYS_INLINE Quat<T> matrix_quat_candidate(const T& m00, const T& 
     x = select(c1, dx, x), y = select(c1, s01, y), z = select(c1, s02, z), w = select(c1, d21, w);
     x = select(c0, d21, x), y = select(c0, d02, y), z = select(c0, d10, z);
     w = select(c0, one + tr, w);
-    const T sign = canonical_sign(x, y, z, w);
-    return Quat<T>::from_xyzw(x * sign, y * sign, z * sign, w * sign);
+    return Quat<T>::from_xyzw(x, y, z, w);
+}
+
+/// matrix_quat_candidate_unsigned made canonical (the sign of `canonical`, branch-free), so that
+/// normalising it gives to_quat's result.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE Quat<T> matrix_quat_candidate(const T& m00, const T& m01, const T& m02,
+                                                         const T& m10, const T& m11, const T& m12,
+                                                         const T& m20, const T& m21, const T& m22) {
+    const Quat<T> v = matrix_quat_candidate_unsigned(m00, m01, m02, m10, m11, m12, m20, m21, m22);
+    const T sign = canonical_sign(v.x, v.y, v.z, v.w);
+    return Quat<T>::from_xyzw(v.x * sign, v.y * sign, v.z * sign, v.w * sign);
+}
+
+/// to_quat(Mat3) for the candidate v when its w is 0 (a turn by π: the sign is the tie-break of
+/// `canonical`) or |v|² is not safe (NaN, huge or tiny elements): the sign of canonical_sign,
+/// then the reciprocal norm when |v|² is safe and the scale-safe normalize otherwise.
+template<Scalar T>
+ORIENT_COLD Quat<T> matrix_quat_rare(const Quat<T>& candidate) {
+    using std::sqrt;
+    const T sign = canonical_sign(candidate.x, candidate.y, candidate.z, candidate.w);
+    const Quat<T> v = candidate * sign;
+    const T n2 = dot(v, v);
+    if (squared_norm_is_safe(n2)) return v * (T(1) / sqrt(n2));
+    return normalize(v);
 }
 
 } // namespace detail
@@ -73,6 +96,22 @@ inline T near_unit_half_width() {
     }
 }
 
+/// |q|² as the rotation matrix takes it (shared with the batch kernel, so that both round it
+/// alike): squared_norm, the sum in order. (Summed in pairs it is shorter on the critical path,
+/// but measured no faster, and the order changes which matrices round best: the accuracy
+/// program's worst case for random quaternions in double went from 1.01 ε to 1.26 ε.)
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T matrix_squared_norm(const Quat<T>& q) {
+    return squared_norm(q);
+}
+
+/// The factor 2/|q|² taken as 2(2 − n2) near n2 = 1, written 4 − 2·n2: the same number (2·n2 is
+/// exact, and rounding commutes with the factor 2), one fused operation where FMA is available.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T near_unit_matrix_scale(const T& n2) {
+    return T(4) - T(2) * n2;
+}
+
 /// The rotation matrix of q from s = 2/|q|² (the homogeneous form): the products of q's
 /// components are formed first and scaled by s last (m01 = s·(xy − wz), m00 = 1 − s·(yy + zz)),
 /// so that they need not wait for s.
@@ -88,24 +127,40 @@ ORIENT_BATCH_ALWAYS_INLINE Mat3<T> quat_matrix_scaled(const Quat<T>& q, const T&
 
 } // namespace detail
 
+namespace detail {
+/// to_mat3 away from |q|² = 1 (beyond near_unit_half_width; every |q|² for non-built-in types):
+/// s = 2/|q|², or, when |q|² over- or underflows (|q| beyond about 1e±150 in double), the same
+/// rotation from q scaled by its largest component (then |q|² is in [1, 4]). NaN entries for NaN
+/// or infinite q. Out of line, so that to_mat3's common path inlines.
+template<Scalar T>
+ORIENT_COLD Mat3<T> to_mat3_general(const Quat<T>& q);
+} // namespace detail
+
 /// The rotation matrix of q. Accurate for slightly non-unit q too: it uses the homogeneous form
 /// with s = 2/|q|², so the result is the matrix of q/|q| (orthonormal to rounding), not a scaled
 /// or skewed one. For |q|² within detail::near_unit_half_width of 1 (every unit quaternion to
-/// rounding, and far beyond) s is 2(2 − |q|²), which is 2/|q|² to below ε/8, with no division.
+/// rounding, and far beyond) s is 2(2 − |q|²) = 4 − 2|q|², which is 2/|q|² to below ε/8, with no
+/// division; other |q|² take detail::to_mat3_general (the division, out of line).
 /// Any scale: huge or tiny q (|q|² over- or underflowing) is rescaled first.
 /// Precondition: q ≠ 0 and finite (NaN entries otherwise).
 template<Scalar T>
 inline Mat3<T> to_mat3(const Quat<T>& q) {
     using std::abs;
-    const T n2 = squared_norm(q);
-    // |q|² over- or underflowed (|q| beyond about 1e±150 in double): the same rotation from q
-    // scaled by its largest component (then |q|² is in [1, 4]).
-    if (!detail::squared_norm_is_safe(n2) && is_finite(q) && max_abs(q) > T(0))
-        return to_mat3(q / max_abs(q));
-    const T s =
-        abs(n2 - T(1)) <= detail::near_unit_half_width<T>() ? T(2) * (T(2) - n2) : T(2) / n2;
-    return detail::quat_matrix_scaled(q, s);
+    const T n2 = detail::matrix_squared_norm(q);
+    if (abs(n2 - T(1)) <= detail::near_unit_half_width<T>()) [[likely]]
+        return detail::quat_matrix_scaled(q, detail::near_unit_matrix_scale(n2));
+    return detail::to_mat3_general(q);
 }
+
+namespace detail {
+template<Scalar T>
+ORIENT_COLD Mat3<T> to_mat3_general(const Quat<T>& q) {
+    const T n2 = matrix_squared_norm(q);
+    if (!squared_norm_is_safe(n2) && is_finite(q) && max_abs(q) > T(0))
+        return to_mat3(q / max_abs(q));
+    return quat_matrix_scaled(q, T(2) / n2);
+}
+} // namespace detail
 
 /// The homogeneous 4×4 matrix of q with zero translation.
 template<Scalar T>
@@ -124,15 +179,21 @@ inline Mat4<T> to_mat4(const Quat<T>& q) {
 /// `checked::to_quat` for matrices that are not rotations to rounding.
 template<Scalar T>
 inline Quat<T> to_quat(const Mat3<T>& m) {
-    const Quat<T> v = detail::matrix_quat_candidate(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1),
-                                                    m(1, 2), m(2, 0), m(2, 1), m(2, 2));
-    // |v|² is in [1, 16] for a rotation: normalised by one reciprocal 1/|v| (a common factor, so
-    // the rotation is as accurate as with x/|v|, one rounding per component). Anything else (NaN,
-    // huge or tiny elements) goes through the scale-safe normalize.
-    const T n2 = dot(v, v);
     using std::sqrt;
-    if (detail::squared_norm_is_safe(n2)) return v * (T(1) / sqrt(n2));
-    return normalize(v);
+    const Quat<T> v = detail::matrix_quat_candidate_unsigned(
+        m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+    // |v|² is in [1, 16] for a rotation: normalised by one reciprocal 1/|v| (a common factor, so
+    // the rotation is as accurate as with x/|v|, one rounding per component), its sign the one
+    // that makes w > 0. w = 0 (the tie-break of `canonical`) and anything else (NaN, huge or tiny
+    // elements) go through detail::matrix_quat_rare.
+    const T n2 = dot(v, v);
+    if (detail::squared_norm_is_safe(n2) && v.w != T(0)) [[likely]] {
+        // A plain condition, which the compiler turns into a floating-point blend: the bit-mask
+        // select would take the factor through the integer registers, on the critical path.
+        const T f = T(1) / sqrt(n2);
+        return v * (v.w < T(0) ? -f : f);
+    }
+    return detail::matrix_quat_rare(v);
 }
 
 /// The quaternion of a 4×4 matrix's rotation block. Precondition: the upper-left 3×3 is a

@@ -165,7 +165,7 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated(T y, T x) {
     // wherever the result is. Infinite d is left as it is; d in the top binade (whose 2^−e is
     // subnormal) is brought into [2, 4).
     using L = std::numeric_limits<T>;
-    constexpr T top = std::ldexp(T(1), L::max_exponent - 1), top_scale = L::min();
+    constexpr T top = is_float ? T(0x1p+127) : T(0x1p+1023), top_scale = L::min();
     const T sc =
         select(d0 == L::infinity(), T(1), select(d0 >= top, top_scale, exponent_scale(d0)));
     const T n = select(swap, ax, ay) * sc, d = d0 * sc; // 0 ≤ n ≤ d

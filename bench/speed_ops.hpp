@@ -538,6 +538,16 @@ void track_ops(std::size_t n) {
             std::vector<Q> out(n);
             time_map(st, n, out, [&](std::size_t i) { return track.rotation_at(in.times[i]); });
         });
+    // batch::sample (orient/batch/track.hpp): the same samples, one cursor per chunk.
+    add<T>("track_linear", "orient_batch", n, bytes, [=](auto& st, std::size_t n) {
+        const auto keyed = keys();
+        const RotationTrack<T> track(keyed.first, keyed.second, TrackInterpolation::linear);
+        auto& in = inputs<OrientInputs, T>(n);
+        std::vector<Q> out(n);
+        const std::span<const T> times(in.times.data(), n);
+        for ([[maybe_unused]] auto _ : st)
+            batch::sample<T>(track, times, std::span(out)), keep(out);
+    });
     // The peers' linear track as a user writes it: binary search, then their slerp.
     add<T>("track_linear", "eigen", n, bytes, [=](auto& st, std::size_t n) {
         auto keyed = keys();

@@ -9,7 +9,8 @@
 //   normalize    (batch/normalize.hpp)          to_mat3 / to_quat (batch/quaternion_matrix.hpp)
 //   to_quat / to_axis_angle / to_rotation_vector (batch/axis_angle.hpp)
 //   to_euler / to_quat with a run-time sequence  (batch/euler.hpp)
-//   nlerp / slerp (batch/interpolate.hpp)
+//   nlerp / slerp / slerp_fast (batch/interpolate.hpp)
+//   sample: a RotationTrack at many times (batch/track.hpp)
 #pragma once
 
 #include "batch/axis_angle.hpp"
@@ -21,3 +22,4 @@
 #include "batch/quaternion_matrix.hpp"
 #include "batch/rotate.hpp"
 #include "batch/soa.hpp"
+#include "batch/track.hpp"

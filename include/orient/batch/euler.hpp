@@ -128,6 +128,16 @@ struct EulerKernelRange {
     static constexpr T hi = std::is_same_v<T, float> ? T(0x1p+60) : T(0x1p+500);
 };
 
+/// The Bernardes–Viollet components (a, b, c, d) of orient::detail::euler_parts, from the
+/// components in the layout's roles (q_k with the permutation sign applied).
+template<class T, bool Tait>
+ORIENT_BATCH_ALWAYS_INLINE std::array<T, 4> euler_components(T qi, T qj, T qk, T w) {
+    if constexpr (Tait)
+        return {w - qj, qi + qk, qj + w, qk - qi};
+    else
+        return {w, qi, qj, qk};
+}
+
 /// One element of the vectorised to_euler: the components in the layout's roles (q_i, q_j, q_k
 /// with the permutation sign eps applied to q_k, and w), k2 = k² for the lock threshold k, flip =
 /// −1 when the layout negates the third Tait–Bryan angle. Writes the sequence's three angles
@@ -138,12 +148,7 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T fli
     // The compensated atan2 in T itself (for double it is the scalar path's atan2_rounded; for
     // float it runs at twice the vector width of atan2_float, within 0.52 ulp instead of 0.5).
     constexpr auto atan2_rounded = orient::detail::atan2_compensated<T, true>;
-    T a, b, c, d;
-    if constexpr (Tait) {
-        a = w - qj, b = qi + qk, c = qj + w, d = qk - qi;
-    } else {
-        a = w, b = qi, c = qj, d = qk;
-    }
+    const auto [a, b, c, d] = euler_components<T, Tait>(qi, qj, qk, w);
     const T A = a * a + b * b, C = c * c + d * d;
     const T S = A + C;
     const bool outside = !(S >= EulerKernelRange<T>::lo) | !(S <= EulerKernelRange<T>::hi);
@@ -190,12 +195,7 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T fli
 /// The lock flag euler_element decides, from the same squares.
 template<class T, bool Tait>
 ORIENT_BATCH_ALWAYS_INLINE bool euler_element_locked(T qi, T qj, T qk, T w, T k2) {
-    T a, b, c, d;
-    if constexpr (Tait) {
-        a = w - qj, b = qi + qk, c = qj + w, d = qk - qi;
-    } else {
-        a = w, b = qi, c = qj, d = qk;
-    }
+    const auto [a, b, c, d] = euler_components<T, Tait>(qi, qj, qk, w);
     const T A = a * a + b * b, C = c * c + d * d;
     return (C <= k2 * A) | (A <= k2 * C);
 }

@@ -263,8 +263,10 @@ TEST_F(Abuse, ALineOfAMillionNumbersIsOneClearMessage) {
         << r.err.substr(0, 200);
 }
 
-// A million key lines for interpolate: read and interpolated, memory proportional to the keys
-// (about 100 bytes each), none for the samples (they stream).
+// A million key lines for interpolate: read and interpolated, memory proportional to the keys,
+// none for the samples (they stream). SQUAD keeps per key its time, key and control point and,
+// per interval, the two slerp pieces precomputed for sampling speed (track/slerp_piece.hpp):
+// about 480 bytes per key measured in release (it was under 300 before the precomputation).
 TEST_F(Abuse, AMillionKeysInterpolateInMemoryProportionalToTheKeys) {
     const std::size_t n = sanitized ? 200000 : 1000000;
     std::string keys;
@@ -282,7 +284,7 @@ TEST_F(Abuse, AMillionKeysInterpolateInMemoryProportionalToTheKeys) {
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 5);
     EXPECT_EQ(r.out.substr(0, 10), "0 0 0 0 1\n");
     const long per_key_bytes = (r.max_rss_kb - base) * 1024 / long(n);
-    EXPECT_LT(per_key_bytes, sanitized ? 600 : 300) << "peak " << r.max_rss_kb << " KiB";
+    EXPECT_LT(per_key_bytes, sanitized ? 1500 : 640) << "peak " << r.max_rss_kb << " KiB";
 }
 
 // --- Bytes that are not text ------------------------------------------------------------------

@@ -5,8 +5,8 @@
 // Angles in radians.
 #pragma once
 
-#include "../detail/atan2.hpp"
 #include "../axis_angle.hpp"
+#include "../detail/atan2.hpp"
 #include "../euler.hpp"
 #include "../quaternion.hpp"
 

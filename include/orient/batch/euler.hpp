@@ -192,11 +192,17 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T fli
     return outside;
 }
 
+/// The squares A = |a + ib|², C = |c + id|² euler_element forms, by the same expressions.
+template<class T, bool Tait>
+ORIENT_BATCH_ALWAYS_INLINE std::array<T, 2> euler_squares(T qi, T qj, T qk, T w) {
+    const auto [a, b, c, d] = euler_components<T, Tait>(qi, qj, qk, w);
+    return {a * a + b * b, c * c + d * d};
+}
+
 /// The lock flag euler_element decides, from the same squares.
 template<class T, bool Tait>
 ORIENT_BATCH_ALWAYS_INLINE bool euler_element_locked(T qi, T qj, T qk, T w, T k2) {
-    const auto [a, b, c, d] = euler_components<T, Tait>(qi, qj, qk, w);
-    const T A = a * a + b * b, C = c * c + d * d;
+    const auto [A, C] = euler_squares<T, Tait>(qi, qj, qk, w);
     return (C <= k2 * A) | (A <= k2 * C);
 }
 
@@ -217,11 +223,12 @@ inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std
         for (std::size_t e = 0; e < n; ++e)
             locked[e] = euler_element_locked<T, Tait>(qi[e], qj[e], qk[e] * eps, qw[e], k2);
     if (!outside) return;
+    // The elements euler_element found outside its range, by the same test on the same squares
+    // (not the whole element again).
     for (std::size_t e = 0; e < n; ++e) {
-        T a0, a1, a2;
-        if (!euler_element<T, Tait, Intrinsic>(qi[e], qj[e], qk[e] * eps, qw[e], k2, flip, a0, a1,
-                                               a2))
-            continue;
+        const auto [A, C] = euler_squares<T, Tait>(qi[e], qj[e], qk[e] * eps, qw[e]);
+        const T S = A + C;
+        if ((S >= EulerKernelRange<T>::lo) & (S <= EulerKernelRange<T>::hi)) continue;
         // Back to (x, y, z, w) for the scalar path.
         T v[3];
         v[L.i] = qi[e], v[L.j] = qj[e], v[L.k] = qk[e];

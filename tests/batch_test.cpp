@@ -400,6 +400,15 @@ TYPED_TEST(BatchTest, NlerpWithinAnUlpOfScalarExactAtEnds) {
                 EXPECT_LE(orient::max_abs(one[i] - s) / orient::epsilon<T>(), T(1.5)) << i;
             expect_same(sone.view()[i], one[i], "nlerp SoA, one t", i);
         }
+        // In place, out = a and out = b exactly (the array-of-structures form runs in blocks of
+        // component arrays: each block is read before it is written).
+        std::vector<Quat<T>> into_a = a, into_b = b;
+        batch::nlerp<T>(into_a, b, t, std::span(into_a));
+        batch::nlerp<T>(a, into_b, t, std::span(into_b));
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            expect_same(into_a[i], one[i], "nlerp in place of a", i);
+            expect_same(into_b[i], one[i], "nlerp in place of b", i);
+        }
     }
 }
 
@@ -459,6 +468,10 @@ TYPED_TEST(BatchTest, SlerpFastWithinFewEpsOfScalarSlerpFast) {
                 << "slerp_fast(t = " << t << ") element " << i;
             expect_same(sone.view()[i], one[i], "slerp_fast SoA", i);
         }
+        std::vector<Quat<T>> into_a = a;
+        batch::slerp_fast<T>(into_a, b, t, std::span(into_a));
+        for (std::size_t i = 0; i < a.size(); ++i)
+            expect_same(into_a[i], one[i], "slerp_fast in place", i);
     }
 }
 

@@ -17,6 +17,7 @@
 
 #include "../interpolate.hpp"
 #include "always_inline.hpp"
+#include "blocks.hpp"
 #include "inverse_sqrt.hpp"
 #include "loop.hpp"
 #include "select.hpp"
@@ -57,6 +58,35 @@ inline constexpr std::size_t elements_per_thread = cheap_elements_per_thread;
 
 /// How the kernels below call an element type E<T>: `E<T>::at(a, b, t)` with one t per pair, or
 /// `E<T>(t)` once per batch (precomputing what depends on t only) then `e(a, b)` for each pair.
+/// out = element(a, b) over [0, n) of component arrays, with t per pair (t.values) or one t: the
+/// loop both layouts run.
+template<Scalar T, template<class> class Element>
+ORIENT_BATCH_ALWAYS_INLINE void
+interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const T* bx, const T* by,
+                       const T* bz, const T* bw, const T* pt, const Element<T>& element,
+                       std::size_t n, T* ox, T* oy, T* oz, T* ow) {
+    if (pt) {
+        ORIENT_BATCH_INDEPENDENT
+        for (std::size_t i = 0; i < n; ++i) {
+            const Quat<T> q = Element<T>::at(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
+                                             Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]), pt[i]);
+            ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+        }
+    } else {
+        ORIENT_BATCH_INDEPENDENT
+        for (std::size_t i = 0; i < n; ++i) {
+            const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
+                                      Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]));
+            ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+        }
+    }
+}
+
+/// Whether an element type's array-of-structures form goes through blocks (orient/batch/
+/// blocks.hpp): the vectorised ones (not the accurate slerp, which is scalar per element anyway).
+template<template<class> class Element>
+inline constexpr bool interpolate_in_blocks = true;
+
 template<Scalar T, template<class> class Element>
 inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
                             std::span<const Quat<T>> b, std::span<Quat<T>> out,
@@ -70,13 +100,23 @@ inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
     run(
         policy, a.size(),
         [=](std::size_t begin, std::size_t end) {
-            if (t.values) {
+            const Element<T> element(t.values ? T(0) : t.constant);
+            if constexpr (blocked_aos<T> && interpolate_in_blocks<Element>) {
+                QuatBlock<T> qa, qb, qo;
+                for_each_block(begin, end, [&](std::size_t first, std::size_t m) {
+                    qa.load(pa + first, m);
+                    qb.load(pb + first, m);
+                    interpolate_components<T, Element>(qa.x, qa.y, qa.z, qa.w, qb.x, qb.y, qb.z,
+                                                       qb.w, t.values ? t.values + first : nullptr,
+                                                       element, m, qo.x, qo.y, qo.z, qo.w);
+                    qo.store(po + first, m);
+                });
+            } else if (t.values) {
                 const T* pt = t.values;
                 ORIENT_BATCH_INDEPENDENT
                 for (std::size_t i = begin; i < end; ++i)
                     po[i] = Element<T>::at(pa[i], pb[i], pt[i]);
             } else {
-                const Element<T> element(t.constant);
                 ORIENT_BATCH_INDEPENDENT
                 for (std::size_t i = begin; i < end; ++i)
                     po[i] = element(pa[i], pb[i]);
@@ -98,23 +138,12 @@ inline void interpolate_soa(std::string_view call, const QuatSoA<const T>& a,
     run(
         policy, a.size(),
         [=](std::size_t begin, std::size_t end) {
-            if (const T* pt = t.values) {
-                ORIENT_BATCH_INDEPENDENT
-                for (std::size_t i = begin; i < end; ++i) {
-                    const Quat<T> q =
-                        Element<T>::at(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
-                                       Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]), pt[i]);
-                    ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-                }
-            } else {
-                const Element<T> element(t.constant);
-                ORIENT_BATCH_INDEPENDENT
-                for (std::size_t i = begin; i < end; ++i) {
-                    const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
-                                              Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]));
-                    ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-                }
-            }
+            const Element<T> element(t.values ? T(0) : t.constant);
+            const std::size_t i = begin;
+            interpolate_components<T, Element>(ax + i, ay + i, az + i, aw + i, bx + i, by + i,
+                                               bz + i, bw + i, t.values ? t.values + i : nullptr,
+                                               element, end - begin, ox + i, oy + i, oz + i,
+                                               ow + i);
         },
         elements_per_thread<Element>);
 }
@@ -219,6 +248,8 @@ struct SlerpElement {
 };
 template<>
 inline constexpr std::size_t elements_per_thread<SlerpElement> = costly_elements_per_thread;
+template<>
+inline constexpr bool interpolate_in_blocks<SlerpElement> = false;
 
 } // namespace detail
 

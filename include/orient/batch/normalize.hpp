@@ -12,6 +12,7 @@
 #pragma once
 
 #include "always_inline.hpp"
+#include "blocks.hpp"
 #include "inverse_sqrt.hpp"
 #include "loop.hpp"
 #include "select.hpp"
@@ -60,6 +61,22 @@ ORIENT_BATCH_ALWAYS_INLINE Quat<T> normalize_fast(const Quat<T>& q, const T& lo,
     return Quat<T>::from_xyzw(q.x * r, q.y * r, q.z * r, q.w * r);
 }
 
+/// normalize_fast over [0, n) of component arrays: the loop of both layouts. Returns whether any
+/// element was outside [lo, hi] (left as it was, for the second pass).
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE bool normalize_components(const T* qx, const T* qy, const T* qz,
+                                                     const T* qw, std::size_t n, const T lo,
+                                                     const T hi, T* ox, T* oy, T* oz, T* ow) {
+    FlagOf<T> unsafe = 0;
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t i = 0; i < n; ++i) {
+        const Quat<T> r =
+            normalize_fast(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]), lo, hi, unsafe);
+        ox[i] = r.x, oy[i] = r.y, oz[i] = r.z, ow[i] = r.w;
+    }
+    return unsafe != 0;
+}
+
 } // namespace detail
 
 /// out[i] = q[i] / |q[i]| (see the file comment for accuracy and for zero, huge, tiny, NaN).
@@ -72,10 +89,21 @@ inline void normalize(std::type_identity_t<std::span<const Quat<T>>> q, std::spa
     Quat<T>* po = out.data();
     detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
         const T lo = range.lo, hi = range.hi;
-        detail::FlagOf<T> unsafe = 0;
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = detail::normalize_fast(pq[i], lo, hi, unsafe);
+        bool unsafe = false;
+        if constexpr (detail::blocked_aos<T>) {
+            detail::QuatBlock<T> in, r;
+            detail::for_each_block(begin, end, [&](std::size_t b, std::size_t m) {
+                in.load(pq + b, m);
+                unsafe |= detail::normalize_components<T>(in.x, in.y, in.z, in.w, m, lo, hi, r.x,
+                                                          r.y, r.z, r.w);
+                r.store(po + b, m);
+            });
+        } else {
+            detail::FlagOf<T> flag = 0;
+            for (std::size_t i = begin; i < end; ++i)
+                po[i] = detail::normalize_fast(pq[i], lo, hi, flag);
+            unsafe = flag != 0;
+        }
         if (!unsafe) return;
         // po[i] still holds q[i] wherever the fast path declined it.
         for (std::size_t i = begin; i < end; ++i)
@@ -92,14 +120,9 @@ inline void normalize(std::type_identity_t<QuatSoA<const T>> q, const QuatSoA<T>
     const T *qx = q.x.data(), *qy = q.y.data(), *qz = q.z.data(), *qw = q.w.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
     detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        const T lo = range.lo, hi = range.hi;
-        detail::FlagOf<T> unsafe = 0;
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Quat<T> r = detail::normalize_fast(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]),
-                                                     lo, hi, unsafe);
-            ox[i] = r.x, oy[i] = r.y, oz[i] = r.z, ow[i] = r.w;
-        }
+        const bool unsafe = detail::normalize_components<T>(
+            qx + begin, qy + begin, qz + begin, qw + begin, end - begin, range.lo, range.hi,
+            ox + begin, oy + begin, oz + begin, ow + begin);
         if (!unsafe) return;
         for (std::size_t i = begin; i < end; ++i) {
             const Quat<T> r = Quat<T>::from_xyzw(ox[i], oy[i], oz[i], ow[i]);

@@ -12,11 +12,14 @@
 //   rounding, within about 1.5 ulp per component of the scalar to_quat. Precondition: rotation
 //   matrices (for others, as the scalar: the quaternion of some nearby rotation; NaN in gives NaN
 //   out).
-// Every array of a call has the same length (invalid_input otherwise).
+// Arrays of structures go through blocks of component arrays (orient/batch/blocks.hpp), so both
+// layouts run the same vectorised loop. Every array of a call has the same length (invalid_input
+// otherwise).
 #pragma once
 
 #include "../convert/quaternion_matrix.hpp"
 #include "always_inline.hpp"
+#include "blocks.hpp"
 #include "inverse_sqrt.hpp"
 #include "loop.hpp"
 #include "select.hpp"
@@ -48,6 +51,37 @@ ORIENT_BATCH_ALWAYS_INLINE Quat<T> matrix_to_quat(const T& m00, const T& m01, co
     return v * inverse_sqrt(dot(v, v));
 }
 
+/// to_mat3 of the quaternions (qx[i], qy[i], qz[i] | qw[i]), i in [0, n), into the nine element
+/// arrays o[3r + c] (the loop of both layouts).
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE void to_mat3_components(const T* qx, const T* qy, const T* qz,
+                                                   const T* qw, std::size_t n,
+                                                   const std::array<T*, 9>& o) {
+    T *o0 = o[0], *o1 = o[1], *o2 = o[2], *o3 = o[3], *o4 = o[4], *o5 = o[5], *o6 = o[6],
+      *o7 = o[7], *o8 = o[8];
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t i = 0; i < n; ++i) {
+        const Mat3<T> m = quat_to_matrix(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]));
+        o0[i] = m(0, 0), o1[i] = m(0, 1), o2[i] = m(0, 2);
+        o3[i] = m(1, 0), o4[i] = m(1, 1), o5[i] = m(1, 2);
+        o6[i] = m(2, 0), o7[i] = m(2, 1), o8[i] = m(2, 2);
+    }
+}
+
+/// to_quat of the matrices with elements a[3r + c][i], i in [0, n), into (ox, oy, oz | ow).
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE void to_quat_components(const std::array<const T*, 9>& a, std::size_t n,
+                                                   T* ox, T* oy, T* oz, T* ow) {
+    const T *a0 = a[0], *a1 = a[1], *a2 = a[2], *a3 = a[3], *a4 = a[4], *a5 = a[5], *a6 = a[6],
+            *a7 = a[7], *a8 = a[8];
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t i = 0; i < n; ++i) {
+        const Quat<T> q =
+            matrix_to_quat(a0[i], a1[i], a2[i], a3[i], a4[i], a5[i], a6[i], a7[i], a8[i]);
+        ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+    }
+}
+
 } // namespace detail
 
 /// out[i] = to_mat3(q[i]). Precondition: q[i] non-zero and finite (NaN entries otherwise).
@@ -58,9 +92,21 @@ inline void to_mat3(std::type_identity_t<std::span<const Quat<T>>> q, std::span<
     const Quat<T>* pq = q.data();
     Mat3<T>* po = out.data();
     detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = detail::quat_to_matrix(pq[i]);
+        if constexpr (detail::blocked_aos<T>) {
+            detail::QuatBlock<T> in;
+            detail::Mat3Block<T> m;
+            std::array<T*, 9> o;
+            for (std::size_t k = 0; k < 9; ++k)
+                o[k] = m.m[k];
+            detail::for_each_block(begin, end, [&](std::size_t b, std::size_t count) {
+                in.load(pq + b, count);
+                detail::to_mat3_components<T>(in.x, in.y, in.z, in.w, count, o);
+                m.store(po + b, count);
+            });
+        } else {
+            for (std::size_t i = begin; i < end; ++i)
+                po[i] = detail::quat_to_matrix(pq[i]);
+        }
     });
 }
 
@@ -74,16 +120,11 @@ inline void to_mat3(std::type_identity_t<QuatSoA<const T>> q, const Mat3SoA<T>& 
     for (std::size_t k = 0; k < 9; ++k)
         o[k] = out.m[k].data();
     detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        T *o0 = o[0], *o1 = o[1], *o2 = o[2], *o3 = o[3], *o4 = o[4], *o5 = o[5], *o6 = o[6],
-          *o7 = o[7], *o8 = o[8];
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Mat3<T> m =
-                detail::quat_to_matrix(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]));
-            o0[i] = m(0, 0), o1[i] = m(0, 1), o2[i] = m(0, 2);
-            o3[i] = m(1, 0), o4[i] = m(1, 1), o5[i] = m(1, 2);
-            o6[i] = m(2, 0), o7[i] = m(2, 1), o8[i] = m(2, 2);
-        }
+        std::array<T*, 9> ob;
+        for (std::size_t k = 0; k < 9; ++k)
+            ob[k] = o[k] + begin;
+        detail::to_mat3_components<T>(qx + begin, qy + begin, qz + begin, qw + begin, end - begin,
+                                      ob);
     });
 }
 
@@ -95,11 +136,23 @@ inline void to_quat(std::type_identity_t<std::span<const Mat3<T>>> m, std::span<
     const Mat3<T>* pm = m.data();
     Quat<T>* po = out.data();
     detail::run(policy, m.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Mat3<T>& a = pm[i];
-            po[i] = detail::matrix_to_quat(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2),
-                                           a(2, 0), a(2, 1), a(2, 2));
+        if constexpr (detail::blocked_aos<T>) {
+            detail::Mat3Block<T> in;
+            detail::QuatBlock<T> q;
+            std::array<const T*, 9> a;
+            for (std::size_t k = 0; k < 9; ++k)
+                a[k] = in.m[k];
+            detail::for_each_block(begin, end, [&](std::size_t b, std::size_t count) {
+                in.load(pm + b, count);
+                detail::to_quat_components<T>(a, count, q.x, q.y, q.z, q.w);
+                q.store(po + b, count);
+            });
+        } else {
+            for (std::size_t i = begin; i < end; ++i) {
+                const Mat3<T>& a = pm[i];
+                po[i] = detail::matrix_to_quat(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2),
+                                               a(2, 0), a(2, 1), a(2, 2));
+            }
         }
     });
 }
@@ -114,14 +167,11 @@ inline void to_quat(std::type_identity_t<Mat3SoA<const T>> m, const QuatSoA<T>& 
         a[k] = m.m[k].data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
     detail::run(policy, m.size(), [=](std::size_t begin, std::size_t end) {
-        const T *a0 = a[0], *a1 = a[1], *a2 = a[2], *a3 = a[3], *a4 = a[4], *a5 = a[5], *a6 = a[6],
-                *a7 = a[7], *a8 = a[8];
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Quat<T> q = detail::matrix_to_quat(a0[i], a1[i], a2[i], a3[i], a4[i], a5[i],
-                                                     a6[i], a7[i], a8[i]);
-            ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-        }
+        std::array<const T*, 9> ab;
+        for (std::size_t k = 0; k < 9; ++k)
+            ab[k] = a[k] + begin;
+        detail::to_quat_components<T>(ab, end - begin, ox + begin, oy + begin, oz + begin,
+                                      ow + begin);
     });
 }
 

@@ -58,6 +58,22 @@ inline AxisAngle<T> to_axis_angle(const Quat<T>& q) {
     // Huge q (|v| overflowing) or tiny: the same rotation from q scaled by its largest component.
     if (!detail::squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
         return to_axis_angle(q / max_abs(q));
+    if constexpr (std::is_floating_point_v<T>) {
+        // w ≠ 0: canonical(q) is sign(w)·q, and the sign goes into the axis's factor instead of
+        // a branch on it (which random rotations mispredict): the same bits, as |v| and the
+        // atan2 of |w| do not see it and v·(±1/s) = ±(v·(1/s)). w = 0 (the tie-break of
+        // `canonical`) takes the general path below.
+        if (q.w != T(0)) [[likely]] {
+            using std::abs;
+            using std::copysign;
+            const Vec3<T> v = q.vec();
+            const T s = stable_norm(v);
+            if (!(s > T(0))) return AxisAngle<T>{Vec3<T>::unit_x(), T(0)};
+            const T f = copysign(T(1), q.w);
+            const Vec3<T> axis = detail::squares_are_safe(s) ? v * (f / s) : normalized(v) * f;
+            return AxisAngle<T>{axis, T(2) * detail::atan2_rounded(s, abs(q.w))};
+        }
+    }
     const Quat<T> c = canonical(q);
     const Vec3<T> v = c.vec();
     const T s = stable_norm(v);

@@ -153,7 +153,7 @@ inline const EulerLayout& euler_layout(const EulerSequence& s) {
 
 /// atan2 mapped into (−π, π] (atan2 gives −π for y = −0, x < 0).
 template<Scalar T>
-inline T atan2_half_open(const T& y, const T& x) {
+ORIENT_BATCH_ALWAYS_INLINE T atan2_half_open(const T& y, const T& x) {
     const T a = atan2_rounded(y, x);
     return a <= -pi<T>() ? pi<T>() : a;
 }
@@ -172,7 +172,7 @@ struct EulerParts {
 };
 
 template<Scalar T>
-inline EulerParts<T> euler_parts(const Quat<T>& q, const EulerLayout& L) {
+ORIENT_BATCH_ALWAYS_INLINE EulerParts<T> euler_parts(const Quat<T>& q, const EulerLayout& L) {
     using std::sqrt;
     const T qv[3] = {q.x, q.y, q.z};
     const T qi = qv[L.i], qj = qv[L.j], qk = L.eps > 0 ? qv[L.k] : -qv[L.k];
@@ -193,7 +193,8 @@ inline EulerParts<T> euler_parts(const Quat<T>& q, const EulerLayout& L) {
 /// d² − b² = −4 q_i q_k), so m = atan2(2(w q_j − q_i q_k), |ab|·|cd|) with no cancellation
 /// between rounded norms near the lock.
 template<Scalar T>
-inline T euler_middle(const Quat<T>& q, const EulerParts<T>& p, const EulerLayout& L) {
+ORIENT_BATCH_ALWAYS_INLINE T euler_middle(const Quat<T>& q, const EulerParts<T>& p,
+                                          const EulerLayout& L) {
     if (!L.tait) return T(2) * atan2_rounded(p.ncd, p.nab);
     const T qv[3] = {q.x, q.y, q.z};
     const T qk = L.eps > 0 ? qv[L.k] : -qv[L.k];
@@ -216,7 +217,7 @@ inline T gimbal_lock_threshold(const T& tolerance) {
 
 /// The lock test with threshold k = gimbal_lock_threshold(τ).
 template<Scalar T>
-inline EulerLock euler_lock(const EulerParts<T>& p, const T& k) {
+ORIENT_BATCH_ALWAYS_INLINE EulerLock euler_lock(const EulerParts<T>& p, const T& k) {
     if (p.ncd <= k * p.nab) return EulerLock::low;
     if (p.nab <= k * p.ncd) return EulerLock::high;
     return EulerLock::none;
@@ -244,8 +245,8 @@ inline EulerSequence completed_sequence(const EulerSequence& s) {
 }
 
 template<Scalar T>
-inline EulerResult<T> to_euler_three_axis(const Quat<T>& q, const EulerSequence& s,
-                                          const T& lock_tolerance) {
+ORIENT_BATCH_ALWAYS_INLINE EulerResult<T>
+to_euler_three_axis(const Quat<T>& q, const EulerSequence& s, const T& lock_tolerance) {
     const EulerLayout& L = euler_layout(s);
     const EulerParts<T> p = euler_parts(q, L);
     const EulerLock lock = euler_lock(p, gimbal_lock_threshold(lock_tolerance));
@@ -270,6 +271,42 @@ inline EulerResult<T> to_euler_three_axis(const Quat<T>& q, const EulerSequence&
     for (std::size_t n : {std::size_t(0), std::size_t(2)})
         if (a[n] <= -pi<T>()) a[n] = pi<T>();
     return EulerResult<T>{EulerAngles<T>(s, a), lock != EulerLock::none, T(0)};
+}
+
+/// to_euler for a one- or two-axis sequence (a projection; see to_euler), out of line so that
+/// the three-axis path inlines into to_euler. q is in the range of safe squares.
+template<Scalar T>
+[[gnu::noinline]] EulerResult<T> to_euler_projection(const Quat<T>& q, const EulerSequence& s,
+                                                     const T& lock_tolerance) {
+    EulerResult<T> r;
+    r.angles.sequence = s;
+    if (s.size() == 1) {
+        const T qv[3] = {q.x, q.y, q.z};
+        const T u = qv[index(s.axis(0))];
+        // Twist angle 2·arg(w + iu) as one atan2 of (w + iu)²: q and −q agree, no wrap needed.
+        r.angles[0] = atan2_half_open(T(2) * q.w * u, q.w * q.w - u * u);
+    } else {
+        const EulerResult<T> full = to_euler_three_axis(q, completed_sequence(s), lock_tolerance);
+        r.angles[0] = full.angles[0];
+        r.angles[1] = full.angles[1];
+        r.gimbal_lock = full.gimbal_lock;
+    }
+    r.projection_error = angle_between(normalize(q), to_quat(r.angles));
+    return r;
+}
+
+/// to_euler, with the three-axis path inlined. The tolerance is taken by value: to_euler's
+/// reference to a default-argument temporary, passed on into a function this large, draws a
+/// false -Wmaybe-uninitialized from GCC 12 at the callers.
+template<Scalar T>
+inline EulerResult<T> to_euler_any(const Quat<T>& q, const EulerSequence& s, T lock_tolerance) {
+    // |q|² over- or underflows (|q| beyond about 1e±150 in double): the same rotation from q
+    // scaled by its largest component.
+    if (!squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
+        return to_euler_any(q / max_abs(q), s, lock_tolerance);
+    if (s.size() == 3) [[likely]]
+        return to_euler_three_axis(q, s, lock_tolerance);
+    return to_euler_projection(q, s, lock_tolerance);
 }
 
 } // namespace detail
@@ -297,27 +334,7 @@ inline EulerResult<T> to_euler_three_axis(const Quat<T>& q, const EulerSequence&
 template<Scalar T>
 inline EulerResult<T> to_euler(const Quat<T>& q, const EulerSequence& s,
                                const T& lock_tolerance = default_gimbal_lock_tolerance<T>()) {
-    // |q|² over- or underflows (|q| beyond about 1e±150 in double): the same rotation from q
-    // scaled by its largest component.
-    if (!detail::squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
-        return to_euler(q / max_abs(q), s, lock_tolerance);
-    if (s.size() == 3) return detail::to_euler_three_axis(q, s, lock_tolerance);
-    EulerResult<T> r;
-    r.angles.sequence = s;
-    if (s.size() == 1) {
-        const T qv[3] = {q.x, q.y, q.z};
-        const T u = qv[index(s.axis(0))];
-        // Twist angle 2·arg(w + iu) as one atan2 of (w + iu)²: q and −q agree, no wrap needed.
-        r.angles[0] = detail::atan2_half_open(T(2) * q.w * u, q.w * q.w - u * u);
-    } else {
-        const EulerResult<T> full =
-            detail::to_euler_three_axis(q, detail::completed_sequence(s), lock_tolerance);
-        r.angles[0] = full.angles[0];
-        r.angles[1] = full.angles[1];
-        r.gimbal_lock = full.gimbal_lock;
-    }
-    r.projection_error = angle_between(normalize(q), to_quat(r.angles));
-    return r;
+    return detail::to_euler_any(q, s, T(lock_tolerance));
 }
 
 /// Of all angle triples that build the rotation q in sequence `s`, the one nearest (Euclidean

@@ -101,10 +101,11 @@ struct TwoPart {
         : hi(static_cast<T>(dhi)), lo(static_cast<T>((dhi - double(static_cast<T>(dhi))) + dlo)) {}
 };
 
-/// atan2(y, x) for float, computed in double and rounded once (see the file comment). Vector:
-/// written for a loop to be vectorised (atan2_pick); the same value.
+/// atan2(y, x) for float, computed in double and rounded once (see the file comment), every
+/// choice made by a select (atan2_pick; Vector: written for a loop to be vectorised). atan2_float
+/// is this for loops and atan2_float_indexed, the same value, for scalar code.
 template<bool Vector = false>
-ORIENT_BATCH_ALWAYS_INLINE float atan2_float(float y, float x) {
+ORIENT_BATCH_ALWAYS_INLINE float atan2_float_selects(float y, float x) {
     constexpr auto select = atan2_pick<Vector, double>;
     const double dx = double(x), dy = double(y);
     const double ax = std::fabs(dx), ay = std::fabs(dy);
@@ -137,11 +138,11 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float(float y, float x) {
 }
 
 /// atan2(y, x) for T = float or double, compensated (see the file comment): within about 0.6 ulp
-/// of T. Vector: written for a loop to be vectorised (atan2_pick). atan2_double is the double one;
-/// the float one is the batch kernels' (it runs at twice the vector width of atan2_float, which
-/// evaluates in double).
+/// of T, every choice made by a select (atan2_pick; Vector: written for a loop to be
+/// vectorised). atan2_compensated is this for loops and atan2_compensated_indexed, the same
+/// value, for scalar code.
 template<class T, bool Vector = false>
-ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated(T y, T x) {
+ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>);
     constexpr auto select = atan2_pick<Vector, T>;
     constexpr bool is_float = std::is_same_v<T, float>;
@@ -225,6 +226,166 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated(T y, T x) {
     const T e2 = (s1 - s2) + sa * r;
     const T a = s2 + ((e1 + e2) + (base_lo + sa * (a_lo + p)));
     return with_sign_of(a, y); // a ≥ 0
+}
+
+// The scalar forms. In scalar code a select is a `c ? a : b`, and GCC compiles those of the
+// reductions above into conditional jumps (there is no floating-point conditional move): on
+// arguments that vary from call to call (a loop over random rotations) the choice of the fixed
+// point t_k and of the octant is mispredicted about every other call, and the mispredictions
+// cost more than the arithmetic. The forms below compute the very same values with the choices
+// made by indexing small constant tables: the fixed point's index is the count of switching
+// points passed (each comparison is 0 or 1 and they are nested), the octant's the swap flag
+// and x's sign bit. Where a select guarded only an infinite or top-binade argument (t·∞ would
+// be NaN), a branch taken almost never sends those arguments to the select form. The
+// equivalence, bit for bit, is tested in tests/convert_speed_paths_test.cpp.
+
+/// atan2_float_selects, the same value, with the choices made by table lookups (scalar code).
+ORIENT_BATCH_ALWAYS_INLINE float atan2_float_indexed(float y, float x) {
+    // t_k = tan(kπ/16) and kπ/16 (k = 0 … 4), as in atan2_float_selects.
+    static constexpr double fixed_tan[5] = {0.0, 0.19891236737965800691, 0.41421356237309504880,
+                                            0.66817863791929891999, 1.0};
+    static constexpr double fixed_angle[5] = {0.0, 0.19634954084936207740, 0.39269908169872415481,
+                                              0.58904862254808623221, 0.78539816339744830962};
+    // The swap's step a → base + sign·a: a itself, or π/2 − a (the same rounding).
+    static constexpr double swap_base[2] = {0.0, 1.57079632679489661923};
+    static constexpr double swap_sign[2] = {1.0, -1.0};
+    const double dx = double(x), dy = double(y);
+    // min and max of |x|, |y| on their bit patterns (ordered as the values, NaN above ∞), exchanged
+    // by a mask: GCC turns `c ? a : b` (floating-point, and integer here too) into a jump.
+    const std::uint32_t bx = std::bit_cast<std::uint32_t>(x) & 0x7fffffffu;
+    const std::uint32_t by = std::bit_cast<std::uint32_t>(y) & 0x7fffffffu;
+    const bool swap = by > bx; // |y| > |x| for non-NaN arguments
+    const std::uint32_t exchange = (bx ^ by) & (0u - static_cast<std::uint32_t>(swap));
+    const double n = double(std::bit_cast<float>(by ^ exchange));
+    const double d = double(std::bit_cast<float>(bx ^ exchange));
+    // Infinite or NaN d (a NaN argument always lands in d): the select form (t·d would be NaN).
+    if (!(d <= double(std::numeric_limits<float>::max()))) [[unlikely]]
+        return atan2_float_selects<false>(y, x);
+    const int k = int(n > 0.09849140335716425 * d) + int(n > 0.30334668360734239 * d) +
+                  int(n > 0.53451113595079160 * d) + int(n > 0.82067879082866033 * d);
+    const double t = fixed_tan[k];
+    // For k = 0 (t = 0, d finite) n − t·d is n and d + t·n is d, as the select form takes them.
+    const double num = n - t * d, den = d + t * n;
+    const double r = num / (den == 0.0 ? 1.0 : den);
+    const double r2 = r * r;
+    const double p =
+        r +
+        r * r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9 + r2 * (-1.0 / 11)))));
+    double a = fixed_angle[k] + p;
+    a = swap_base[int(swap)] + swap_sign[int(swap)] * a;
+    const double sx = sign_of(dx);
+    a = (0.5 * (1.0 - sx)) * 3.14159265358979323846 + sx * a;
+    return static_cast<float>(with_sign_of(a, dy));
+}
+
+/// atan2_compensated_selects, the same value, with the choices made by table lookups (scalar
+/// code).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>);
+    constexpr bool is_float = std::is_same_v<T, float>;
+    constexpr int short_bits = 8, half_bits = is_float ? 12 : 27;
+    constexpr TwoPart<T> at1(0x1.92ba37d050272p-3, -0x1.0d3ded0ff4764p-57);
+    constexpr TwoPart<T> at2(0x1.91fde7cd0c662p-2, 0x1.1074188054b53p-56);
+    constexpr TwoPart<T> at3(0x1.2d84c2961e48cp-1, -0x1.f25420a36e506p-56);
+    constexpr TwoPart<T> at4(0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55);
+    constexpr TwoPart<T> half_pi_(0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54);
+    constexpr TwoPart<T> pi_(0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53);
+    // The fixed points t_k and atan(t_k) = hi + lo, k = 0 … 4, as in atan2_compensated_selects.
+    struct Fixed {
+        T t, hi, lo;
+    };
+    static constexpr Fixed fixed[5] = {{T(0), T(0), T(0)},
+                                       {T(0x1.98p-3), at1.hi, at1.lo},
+                                       {T(0x1.a8p-2), at2.hi, at2.lo},
+                                       {T(0x1.56p-1), at3.hi, at3.lo},
+                                       {T(1), at4.hi, at4.lo}};
+    // The octant's base (0, π/2 or π, two parts) and sign sa, at 2·swap + (x's sign bit).
+    struct Octant {
+        T hi, lo, sa;
+    };
+    static constexpr Octant octant[4] = {{T(0), T(0), T(1)},
+                                         {pi_.hi, pi_.lo, T(-1)},
+                                         {half_pi_.hi, half_pi_.lo, T(-1)},
+                                         {half_pi_.hi, half_pi_.lo, T(1)}};
+    constexpr T top = is_float ? T(0x1p+127) : T(0x1p+1023);
+
+    // min and max of |x|, |y| on their bit patterns (ordered as the values, NaN above ∞), exchanged
+    // by a mask: GCC turns `c ? a : b` (floating-point, and integer here too) into a jump.
+    using B = BitsOf<T>;
+    constexpr B magnitude = ~(B(1) << (8 * sizeof(T) - 1));
+    const B bx = std::bit_cast<B>(x) & magnitude, by = std::bit_cast<B>(y) & magnitude;
+    const bool swap = by > bx; // |y| > |x| for non-NaN arguments
+    const B exchange = (bx ^ by) & (B(0) - static_cast<B>(swap));
+    const T n0 = std::bit_cast<T>(by ^ exchange), d0 = std::bit_cast<T>(bx ^ exchange);
+    // Top-binade, infinite or NaN d (a NaN argument always lands in d): the select form (its own
+    // scale, and t·∞ would be NaN).
+    if (!(d0 < top)) [[unlikely]]
+        return atan2_compensated_selects<T, false>(y, x);
+    const T sc = exponent_scale(d0);
+    const T n = n0 * sc, d = d0 * sc; // 0 ≤ n ≤ d
+    const int k =
+        int(n > T(0.1) * d) + int(n > T(0.3) * d) + int(n > T(0.535) * d) + int(n > T(0.82) * d);
+    const Fixed& f = fixed[k];
+    const T t = f.t;
+    const T d_hi = clear_low_bits(d, short_bits), d_lo = d - d_hi;
+    const T n_hi = clear_low_bits(n, short_bits), n_lo = n - n_hi;
+    // For k = 0 (t = 0, d finite) these are n, −0, d and 0: the same sums as the select form's
+    // n, 0, d, 0 below.
+    const T num_hi = n - t * d_hi;
+    const T num_lo = -(t * d_lo);
+    const T den_hi = d + t * n_hi;
+    const T den_lo = ((d - den_hi) + t * n_hi) + t * n_lo;
+    const T inv = T(1) / (den_hi == T(0) ? T(1) : den_hi);
+    const T r = (num_hi + num_lo) * inv;
+    const T r_h = clear_low_bits(r, half_bits), r_l = r - r_h;
+    const T q_h = clear_low_bits(den_hi, half_bits), q_l = den_hi - q_h;
+    const T rem =
+        ((((num_hi - r_h * q_h) - r_h * q_l) - r_l * q_h) - r_l * q_l) + num_lo - r * den_lo;
+    const T r_lo = rem * inv;
+    const T r2 = r * r;
+    T series;
+    if constexpr (is_float)
+        series = T(-1.0 / 3) + r2 * (T(1.0 / 5) + r2 * T(-1.0 / 7));
+    else
+        series =
+            -1.0 / 3 +
+            r2 * (1.0 / 5 +
+                  r2 * (-1.0 / 7 +
+                        r2 * (1.0 / 9 + r2 * (-1.0 / 11 + r2 * (1.0 / 13 + r2 * (-1.0 / 15))))));
+    const T p = r_lo * (T(1) - r2) + r * r2 * series;
+    const auto sign_bit = static_cast<int>(std::bit_cast<BitsOf<T>>(x) >> (8 * sizeof(T) - 1));
+    const Octant& o = octant[2 * int(swap) + sign_bit];
+    const T s1 = o.hi + o.sa * f.hi;
+    const T e1 = (o.hi - s1) + o.sa * f.hi;
+    const T s2 = s1 + o.sa * r;
+    const T e2 = (s1 - s2) + o.sa * r;
+    const T a = s2 + ((e1 + e2) + (o.lo + o.sa * (f.lo + p)));
+    return with_sign_of(a, y); // a ≥ 0
+}
+
+/// atan2(y, x) for float, computed in double and rounded once (see the file comment). Vector:
+/// written for a loop to be vectorised (atan2_float_selects); otherwise atan2_float_indexed. The
+/// same value either way.
+template<bool Vector = false>
+ORIENT_BATCH_ALWAYS_INLINE float atan2_float(float y, float x) {
+    if constexpr (Vector)
+        return atan2_float_selects<true>(y, x);
+    else
+        return atan2_float_indexed(y, x);
+}
+
+/// atan2(y, x) for T = float or double, compensated (see the file comment): within about 0.6 ulp
+/// of T. Vector: written for a loop to be vectorised (atan2_compensated_selects); otherwise
+/// atan2_compensated_indexed. The same value either way. atan2_double is the double one; the
+/// float one is the batch kernels' (it runs at twice the vector width of atan2_float, which
+/// evaluates in double).
+template<class T, bool Vector = false>
+ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated(T y, T x) {
+    if constexpr (Vector)
+        return atan2_compensated_selects<T, true>(y, x);
+    else
+        return atan2_compensated_indexed<T>(y, x);
 }
 
 /// atan2(y, x) for double, compensated (see the file comment): within about 0.6 ulp.

@@ -1,0 +1,201 @@
+// tests/convert_speed_paths_test.cpp: the scalar fast paths of the conversions are the same
+// functions as the general forms they replace, bit for bit, at and beside their boundaries:
+// - orient/detail/atan2.hpp: atan2_float_indexed and atan2_compensated_indexed (table lookups,
+//   for scalar code) against atan2_float_selects and atan2_compensated_selects (the select form
+//   the batch kernels vectorise), over random bit patterns, random Gaussian pairs, ratios at and
+//   beside every switching point of both reductions, signed zeros, subnormal, top-binade,
+//   infinite and NaN arguments;
+// - orient/convert/axis_angle.hpp: to_axis_angle for w ≠ 0 (the sign of w folded into the axis
+//   factor) against the canonical-quaternion form it replaces, and q against −q.
+// Accuracy against 50-digit references is tested elsewhere (atan2_test.cpp, convert_test.cpp);
+// here only the equality of the two forms.
+#include "support/orient_test.hpp"
+
+#include <orient/detail/atan2.hpp>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace {
+
+using orient::Quat;
+using orient::Vec3;
+using orient::detail::BitsOf;
+
+/// a and b the same bits, or both NaN (a NaN's sign and payload are not specified).
+template<class T>
+bool same_bits(T a, T b) {
+    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    return std::bit_cast<BitsOf<T>>(a) == std::bit_cast<BitsOf<T>>(b);
+}
+
+/// Argument pairs (y, x) for the atan2 forms of T.
+template<class T>
+std::vector<std::pair<T, T>> atan2_arguments(int random_count) {
+    using L = std::numeric_limits<T>;
+    std::mt19937_64 rng(20261214);
+    std::normal_distribution<double> gauss;
+    std::vector<std::pair<T, T>> v;
+    for (int i = 0; i < random_count; ++i) {
+        // Any bit pattern (every exponent, subnormals, infinities, NaNs) ...
+        v.emplace_back(std::bit_cast<T>(static_cast<BitsOf<T>>(rng())),
+                       std::bit_cast<T>(static_cast<BitsOf<T>>(rng())));
+        // ... and the arguments the conversions pass: components of random rotations.
+        v.emplace_back(T(gauss(rng)), T(gauss(rng)));
+        v.emplace_back(T(gauss(rng) * 1e-3), T(gauss(rng)));
+    }
+    // Ratios at and a few ulps beside the switching points of both reductions (atan2_float's
+    // tan((2k + 1)π/32) and atan2_compensated's 0.1, 0.3, 0.535, 0.82), at the fixed points, and
+    // y = ±x, in every quadrant, swapped, and at several scales.
+    const double points[] = {0.1,
+                             0.3,
+                             0.535,
+                             0.82,
+                             0.09849140335716425,
+                             0.30334668360734239,
+                             0.53451113595079160,
+                             0.82067879082866033,
+                             51.0 / 256,
+                             53.0 / 128,
+                             171.0 / 256,
+                             0.19891236737965800691,
+                             0.41421356237309504880,
+                             0.66817863791929891999,
+                             1.0};
+    const T scales[] = {
+        T(1),    T(3), T(1e-30), T(1e30), L::min(), L::denorm_min() * T(1024), L::max() / T(4),
+        L::max()};
+    for (const double p : points)
+        for (const T d : scales) {
+            T n = T(p) * d;
+            for (int u = 0; u < 4; ++u)
+                n = std::nextafter(n, T(0));
+            for (int u = 0; u < 9; ++u, n = std::nextafter(n, L::infinity()))
+                for (const T sy : {T(1), T(-1)})
+                    for (const T sx : {T(1), T(-1)}) {
+                        v.emplace_back(sy * n, sx * d);
+                        v.emplace_back(sy * d, sx * n);
+                    }
+        }
+    // Zeros, subnormals, the top binade, infinities and NaN, with every other special value.
+    const T special[] = {T(0),
+                         -T(0),
+                         L::denorm_min(),
+                         -L::denorm_min(),
+                         L::min() / T(3),
+                         L::min(),
+                         T(1),
+                         -T(1),
+                         T(0.5),
+                         L::max(),
+                         -L::max(),
+                         std::ldexp(T(1.5), L::max_exponent - 1),
+                         L::infinity(),
+                         -L::infinity(),
+                         L::quiet_NaN()};
+    for (const T y : special)
+        for (const T x : special)
+            v.emplace_back(y, x);
+    return v;
+}
+
+TEST(Atan2Forms, IndexedDoubleIsTheSelectForm) {
+    const auto args = atan2_arguments<double>(orient::test::sweep_count(200000));
+    int mismatches = 0;
+    for (const auto& [y, x] : args) {
+        const double got = orient::detail::atan2_compensated_indexed<double>(y, x);
+        const double want = orient::detail::atan2_compensated_selects<double, false>(y, x);
+        if (!same_bits(got, want) && ++mismatches <= 10)
+            ADD_FAILURE() << "atan2(" << std::hexfloat << y << ", " << x << "): " << got << " vs "
+                          << want;
+        EXPECT_TRUE(same_bits(orient::detail::atan2_double(y, x), got));
+        EXPECT_TRUE(same_bits(orient::detail::atan2_compensated<double, true>(y, x), want));
+    }
+    EXPECT_EQ(mismatches, 0) << "of " << args.size();
+}
+
+TEST(Atan2Forms, IndexedFloatIsTheSelectForm) {
+    const auto args = atan2_arguments<float>(orient::test::sweep_count(200000));
+    int mismatches = 0;
+    for (const auto& [y, x] : args) {
+        // atan2_float (evaluated in double): the scalar conversions' float atan2.
+        const float got = orient::detail::atan2_float_indexed(y, x);
+        const float want = orient::detail::atan2_float_selects<false>(y, x);
+        if (!same_bits(got, want) && ++mismatches <= 10)
+            ADD_FAILURE() << "atan2_float(" << std::hexfloat << y << ", " << x << "): " << got
+                          << " vs " << want;
+        EXPECT_TRUE(same_bits(orient::detail::atan2_float<false>(y, x), got));
+        EXPECT_TRUE(same_bits(orient::detail::atan2_float<true>(y, x), want));
+        // atan2_compensated<float>: the batch kernels' float atan2, also in its scalar form.
+        const float cgot = orient::detail::atan2_compensated_indexed<float>(y, x);
+        const float cwant = orient::detail::atan2_compensated_selects<float, false>(y, x);
+        if (!same_bits(cgot, cwant) && ++mismatches <= 10)
+            ADD_FAILURE() << "atan2_compensated<float>(" << std::hexfloat << y << ", " << x
+                          << "): " << cgot << " vs " << cwant;
+    }
+    EXPECT_EQ(mismatches, 0) << "of " << args.size();
+}
+
+/// to_axis_angle as it was computed from canonical(q) for every q (the general path, kept for
+/// w = 0 and non-built-in scalars). Precondition: q in the range of safe squares.
+template<class T>
+orient::AxisAngle<T> axis_angle_from_canonical(const Quat<T>& q) {
+    const Quat<T> c = orient::canonical(q);
+    const Vec3<T> v = c.vec();
+    const T s = orient::stable_norm(v);
+    if (!(s > T(0))) return orient::AxisAngle<T>{Vec3<T>::unit_x(), T(0)};
+    const Vec3<T> axis = orient::detail::squares_are_safe(s) ? v * (T(1) / s) : normalized(v);
+    return orient::AxisAngle<T>{axis, T(2) * orient::detail::atan2_rounded(s, c.w)};
+}
+
+template<class T>
+void expect_same_axis_angle(const orient::AxisAngle<T>& a, const orient::AxisAngle<T>& b,
+                            const Quat<T>& q) {
+    EXPECT_TRUE(same_bits(a.angle, b.angle) && same_bits(a.axis.x, b.axis.x) &&
+                same_bits(a.axis.y, b.axis.y) && same_bits(a.axis.z, b.axis.z))
+        << q << ": " << a.axis << ' ' << a.angle << " vs " << b.axis << ' ' << b.angle;
+}
+
+template<class T>
+class AxisAngleFastPath : public ::testing::Test {};
+using Builtins = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(AxisAngleFastPath, Builtins);
+
+TYPED_TEST(AxisAngleFastPath, SignOfWInTheFactorIsTheCanonicalForm) {
+    using T = TypeParam;
+    std::mt19937_64 rng(77);
+    std::normal_distribution<double> gauss;
+    std::vector<Quat<T>> qs;
+    for (int i = 0; i < orient::test::sweep_count(20000); ++i) {
+        const double x = gauss(rng), y = gauss(rng), z = gauss(rng), w = gauss(rng);
+        const double n = std::sqrt(x * x + y * y + z * z + w * w);
+        qs.push_back(Quat<T>::from_xyzw(T(x / n), T(y / n), T(z / n), T(w / n)));
+        // Near the identity and near 180° (w tiny, of either sign), and slightly non-unit.
+        qs.push_back(Quat<T>::from_xyzw(T(x * 1e-5), T(y * 1e-5), T(z * 1e-5), T(w < 0 ? -1 : 1)));
+        qs.push_back(Quat<T>::from_xyzw(T(x / n), T(y / n), T(z / n), T(w * 1e-6)));
+        qs.push_back(Quat<T>::from_xyzw(T(x), T(y), T(z), T(w)));
+    }
+    // Signed zeros in the vector part, pure rotations about one axis, |v| subnormal (the
+    // normalized() branch), and w = ±0 (the tie-break path itself).
+    const T tiny = std::numeric_limits<T>::denorm_min() * T(5);
+    for (const T w : {T(0.5), T(-0.5), T(1), T(-1), T(1e-30), T(-1e-30), T(0), -T(0)})
+        for (const T x : {T(0), -T(0), T(0.25), T(-0.25), tiny, -tiny}) {
+            qs.push_back(Quat<T>::from_xyzw(x, T(0), -T(0), w));
+            qs.push_back(Quat<T>::from_xyzw(-T(0), x, T(0.5), w));
+            qs.push_back(Quat<T>::from_xyzw(x, tiny, -tiny, w));
+        }
+    for (const Quat<T>& q : qs) {
+        if (!orient::detail::squared_norm_is_safe(orient::squared_norm(q))) continue;
+        if (q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0)) continue;
+        const orient::AxisAngle<T> got = orient::to_axis_angle(q);
+        expect_same_axis_angle(got, axis_angle_from_canonical(q), q);
+        // q and −q are one rotation and, but for w = 0, one canonical quaternion: the same bits.
+        if (q.w != T(0)) expect_same_axis_angle(orient::to_axis_angle(-q), got, q);
+    }
+}
+
+} // namespace

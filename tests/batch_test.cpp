@@ -91,6 +91,25 @@ void expect_same(const Mat3<T>& a, const Mat3<T>& b, const char* what, std::size
                 EXPECT_LE(ulps_apart(a(r, c), b(r, c), T(1)), T(4)) << what << " element " << i;
         }
 }
+/// For the kernels whose float and double forms are vectorised with another formula than the
+/// scalar function's (sin/cos of orient/detail/sincos.hpp, a compensated atan2, the batch 1/√):
+/// within 4 ε (q and −q alike) of the scalar result for float and double (tests/
+/// batch_angles_test.cpp measures the worst cases), the same bits for the other types.
+template<class T>
+void expect_close(const Quat<T>& a, const Quat<T>& b, const char* what, std::size_t i) {
+    if (!detail_vectorised<T>) return expect_same(a, b, what, i);
+    if (!orient::is_finite(a) && !orient::is_finite(b)) return;
+    const T d = std::min(orient::max_abs(a - b), orient::max_abs(a + b));
+    EXPECT_LE(d / orient::epsilon<T>(), T(4))
+        << what << " element " << i << ": " << a << " vs " << b;
+}
+template<class T>
+void expect_close(const Vec3<T>& a, const Vec3<T>& b, const char* what, std::size_t i) {
+    if (!detail_vectorised<T>) return expect_same(a, b, what, i);
+    const T s = T(1) + orient::max_abs(b);
+    EXPECT_LE(orient::max_abs(a - b) / (orient::epsilon<T>() * s), T(4))
+        << what << " element " << i << ": " << a << " vs " << b;
+}
 template<class T>
 void expect_same(const std::array<T, 3>& a, const std::array<T, 3>& b, const char* what,
                  std::size_t i) {
@@ -475,7 +494,7 @@ TYPED_TEST(BatchTest, SlerpFastWithinFewEpsOfScalarSlerpFast) {
     }
 }
 
-TYPED_TEST(BatchTest, AxisAngleAndRotationVectorEqualScalar) {
+TYPED_TEST(BatchTest, AxisAngleAndRotationVectorMatchScalar) {
     using T = TypeParam;
     const auto q = test_quats<T>(random_count<T>(), 15);
     std::vector<AxisAngle<T>> aa(q.size());
@@ -489,9 +508,9 @@ TYPED_TEST(BatchTest, AxisAngleAndRotationVectorEqualScalar) {
         const AxisAngle<T> s = orient::to_axis_angle(q[i]);
         expect_same(aa[i].axis, s.axis, "to_axis_angle axis", i);
         EXPECT_TRUE(same_bits(aa[i].angle, s.angle)) << i;
-        expect_same(rv[i].v, orient::to_rotation_vector(q[i]).v, "to_rotation_vector", i);
-        expect_same(from_aa[i], orient::to_quat(aa[i]), "to_quat(axis angle)", i);
-        expect_same(from_rv[i], orient::to_quat(rv[i]), "to_quat(rotation vector)", i);
+        expect_close(rv[i].v, orient::to_rotation_vector(q[i]).v, "to_rotation_vector", i);
+        expect_close(from_aa[i], orient::to_quat(aa[i]), "to_quat(axis angle)", i);
+        expect_close(from_rv[i], orient::to_quat(rv[i]), "to_quat(rotation vector)", i);
     }
 }
 
@@ -499,8 +518,9 @@ TYPED_TEST(BatchTest, AxisAngleAndRotationVectorEqualScalar) {
 // computes the middle angle by another formula: it equals the scalar to_euler within a few ulps,
 // and its lock decision may differ only within rounding of the threshold (then the two results
 // are the same rotation within the lock tolerance). Every batch result is also checked as a
-// rotation against the input in 50 digits: within the core's conversion bound. Other types, and
-// to_quat, are the scalar functions element by element: the same bits.
+// rotation against the input in 50 digits: within the core's conversion bound. to_quat is
+// vectorised too (sin and cos of orient/detail/sincos.hpp): within 4 ε of the scalar to_quat.
+// Other types are the scalar functions element by element: the same bits.
 template<class T>
 void expect_euler_matches_scalar(const std::array<T, 3>& got, bool got_locked,
                                  const orient::EulerResult<T>& scalar, const Quat<T>& q,
@@ -552,8 +572,8 @@ TYPED_TEST(BatchTest, EulerBothWaysMatchScalarInEverySequence) {
             // The two layouts run the same kernel: the same bits.
             expect_same(std::array<T, 3>{e0[i], e1[i], e2[i]}, angles[i], "to_euler SoA", i);
             EXPECT_EQ(slocked[i], locked[i]) << s << " element " << i;
-            expect_same(back[i], orient::to_quat(orient::EulerAngles<T>(s, angles[i])),
-                        "to_quat(euler)", i);
+            expect_close(back[i], orient::to_quat(orient::EulerAngles<T>(s, angles[i])),
+                         "to_quat(euler)", i);
             expect_same(sback.view()[i], back[i], "to_quat(euler) SoA", i);
         }
     }

@@ -2,16 +2,42 @@
 // rotation vectors.
 //
 // Conventions and preconditions as orient/convert/axis_angle.hpp (right-hand rule, radians, w ≥ 0
-// out, angle in [0, π] out, identity → axis (1, 0, 0)). Each element is the scalar conversion, so
-// results equal it bit for bit; they need sin, cos and atan2 per element, which the compiler does
-// not vectorise without -ffast-math, so these loops run at the speed of the scalar functions (the
-// batch form saves the call overhead and parallelises). Every array of a call has the same
-// length (invalid_input otherwise).
+// out, angle in [0, π] out, identity → axis (1, 0, 0)). Every array of a call has the same length
+// (invalid_input otherwise).
+// - float and double: vectorised kernels (no branch in their loops), over blocks of
+//   `angle_block` elements copied into component arrays:
+//   - to_quat: sin and cos of θ/2 by orient's branch-free sincos (orient/detail/sincos.hpp,
+//     within 0.76 ulp where the C library's are within about 0.56); for rotation vectors
+//     sin(θ/2)/θ as sin(θ/2)·(1/θ), and below the threshold of orient::detail::sinc the
+//     scalar's series.
+//   - every |v| (θ = |r|, |v| of q): 1/|v| by the batch inverse square root and |v| from it by
+//     one Newton step with an exactly formed residual (std::sqrt's value but within a minute
+//     fraction of an ulp of a midpoint; a large θ's cosine would magnify a last-bit difference).
+//   - to_axis_angle: axis v·(1/|v|) and the angle by the scalar's own branch-free atan2
+//     (atan2_rounded of orient/detail/atan2.hpp, in its vector form): with std::sqrt's |v|, the
+//     scalar's values bit for bit.
+//   - to_rotation_vector: float computed in double and rounded once, as the scalar; the
+//     scalar's std::atan2 replaced by orient's atan2_compensated<double> (within 0.53 ulp).
+//   So an element equals the scalar conversion within a few ulps (tests/batch_angles_test.cpp
+//   measures it: under 2 ε), and w ≥ 0 as there. Elements the kernels do not take are recomputed
+//   by the scalar conversion after the vector loop, so they get exactly its result: half-angles
+//   outside sincos's range (|θ| > 2^22) or not finite, |r|², |q|² or |v|² outside the range of
+//   safe squares (orient::detail::squared_norm_is_safe: huge, tiny or non-finite input; v = 0 is
+//   the kernels'), and results or inputs with w = 0 exactly (canonical()'s tie-break).
+// - other scalar types: the scalar conversions element by element, equal to them bit for bit.
 #pragma once
 
 #include "../convert/axis_angle.hpp"
+#include "../detail/atan2.hpp"
+#include "../detail/sincos.hpp"
+#include "inverse_sqrt.hpp"
 #include "loop.hpp"
+#include "select.hpp"
 #include "soa.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace orient::batch {
 namespace detail {
@@ -32,40 +58,367 @@ inline void convert_each(std::string_view call, std::span<const In> in, std::spa
         detail::costly_elements_per_thread);
 }
 
+/// The scalar types the angle kernels (here and the Euler to_quat) vectorise.
+template<class T>
+inline constexpr bool angles_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
+
+/// Block size of the angle kernels: the elements are copied into component arrays of this many
+/// elements, converted, and copied out (array-of-structures input and output, and in-place
+/// structure-of-arrays calls, whose inputs the scalar second pass still needs).
+inline constexpr std::size_t angle_block = 256;
+
+/// −1 when w < 0, else 1: the factor canonical() applies (w = 0, its tie-break, is left to the
+/// scalar pass).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T canonical_sign(T w) {
+    return select(w < T(0), T(-1), T(1));
+}
+
+/// x, or NaN when `rejected`: the kernels mark the elements they leave to the scalar pass by a NaN
+/// in one output component, which that pass looks for (a NaN result of NaN input is recomputed
+/// as well, and comes out as the scalar gives it). So the two passes cannot disagree.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T mark_rejected(bool rejected, T x) {
+    return select(rejected, std::numeric_limits<T>::quiet_NaN(), x);
+}
+
+/// Whether the scalar pass is to redo an element whose marked component is x.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool is_marked(T x) {
+    return x != x;
+}
+
+/// squared_norm_is_safe(n2) with the built-in types' constant bounds (false for NaN and ∞).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool squares_safe(T n2) {
+    using S = orient::detail::SafeSquares<T>;
+    const T lo = T(4) * (S::lo() * S::lo()), hi = S::hi() * S::hi();
+    return (n2 >= lo) & (n2 <= hi);
+}
+
+/// √n2 for n2 within the safe squares (0 for n2 = 0), from inv = inverse_sqrt(n2) (about 1 ulp):
+/// s = n2·inv corrected once by Newton's step with the residual n2 − s² formed exactly (s split
+/// into halves whose products are exact), which leaves it correctly rounded but within a
+/// minute fraction of an ulp of a midpoint, i.e. std::sqrt's value in practice. The scalar
+/// conversions take θ = |r| from std::sqrt, and a large θ's cosine magnifies its last bit.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T norm_from_squares(T n2, T inv) {
+    constexpr int half_bits = std::is_same_v<T, float> ? 12 : 27;
+    const T s = n2 * inv;
+    const T s_h = orient::detail::clear_low_bits(s, half_bits), s_l = s - s_h;
+    const T residual = ((n2 - s_h * s_h) - T(2) * (s_h * s_l)) - s_l * s_l;
+    return s + residual * (T(0.5) * inv);
+}
+
+/// Whether the axis/angle kernel leaves the element to the scalar pass, from the half-angle h and
+/// the w it wrote.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool axis_angle_quat_rejected(T h, T w) {
+    const bool reduces = orient::detail::sincos_reduces(h);
+    return (!reduces) | (w == T(0));
+}
+
+/// One element of to_quat(AxisAngle): (axis·sin(θ/2), cos(θ/2)) with w ≥ 0.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool axis_angle_quat_element(T ax, T ay, T az, T angle, T& x, T& y, T& z,
+                                                        T& w) {
+    const T h = angle / T(2);
+    const auto sc = orient::detail::sincos<T, true>(h);
+    const T sg = canonical_sign(sc.cos), s = sc.sin * sg;
+    x = ax * s, y = ay * s, z = az * s, w = sc.cos * sg;
+    const bool rejected = axis_angle_quat_rejected(h, w);
+    w = mark_rejected(rejected, w);
+    return rejected;
+}
+
+/// Whether the rotation-vector kernel leaves the element to the scalar pass: |r|² outside the
+/// safe squares (r not zero), the half-angle outside sincos's range, or w = 0.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool rotation_vector_quat_rejected(T vx, T vy, T vz, T n2, T h, T w) {
+    const bool zero = (vx == T(0)) & (vy == T(0)) & (vz == T(0));
+    const bool safe = squares_safe(n2), reduces = orient::detail::sincos_reduces(h);
+    return (!safe & !zero) | (!reduces) | (w == T(0));
+}
+
+/// One element of to_quat(RotationVector): (r·sin(θ/2)/θ, cos(θ/2)), θ = |r|, w ≥ 0; below
+/// `threshold` (orient::detail::sinc's) sin(h)/h by the scalar's series.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool rotation_vector_quat_element(T vx, T vy, T vz, T threshold, T& x,
+                                                             T& y, T& z, T& w) {
+    const T n2 = vx * vx + vy * vy + vz * vz;
+    const T inv = inverse_sqrt(select(squares_safe(n2), n2, T(1))); // 1/θ (zero r: 1, θ = 0)
+    const T theta = norm_from_squares(n2, inv), h = theta / T(2);
+    const auto sc = orient::detail::sincos<T, true>(h);
+    const T h2 = h * h;
+    const T series = T(1) - h2 / T(6) * (T(1) - h2 / T(20));
+    const T sg = canonical_sign(sc.cos);
+    const T f = select(h < threshold, series / T(2), sc.sin * inv) * sg; // sin(h)/θ
+    x = vx * f, y = vy * f, z = vz * f, w = sc.cos * sg;
+    const bool rejected = rotation_vector_quat_rejected(vx, vy, vz, n2, h, w);
+    w = mark_rejected(rejected, w);
+    return rejected;
+}
+
+/// Whether the quaternion → axis/angle (rotation vector) kernel leaves the element to the scalar
+/// pass: |q|² outside the safe squares, |v|² too (v not zero), or w = 0.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool quat_axis_rejected(T x, T y, T z, T w) {
+    const T n2v = x * x + y * y + z * z;
+    const bool zero = (x == T(0)) & (y == T(0)) & (z == T(0));
+    const bool safe_q = squares_safe(n2v + w * w), safe_v = squares_safe(n2v);
+    return (!safe_q) | (!safe_v & !zero) | (w == T(0));
+}
+
+/// The parts both quaternion → axis kernels share: q made canonical (w ≥ 0), |v| and 1/|v|
+/// (zero v: 0 and 1).
+template<class T>
+struct AxisParts {
+    T vx, vy, vz, w, s, inv;
+    bool zero;
+};
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE AxisParts<T> axis_parts(T x, T y, T z, T w) {
+    const T sg = canonical_sign(w);
+    AxisParts<T> p;
+    p.vx = x * sg, p.vy = y * sg, p.vz = z * sg, p.w = w * sg;
+    const T n2v = p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
+    p.zero = (x == T(0)) & (y == T(0)) & (z == T(0));
+    p.inv = inverse_sqrt(select(squares_safe(n2v), n2v, T(1)));
+    p.s = norm_from_squares(n2v, p.inv);
+    return p;
+}
+
+/// One element of to_axis_angle(Quat): axis v/|v| (identity: (1, 0, 0)), angle 2·atan2(|v|, w).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool quat_axis_angle_element(T x, T y, T z, T w, T& ax, T& ay, T& az,
+                                                        T& angle) {
+    const AxisParts<T> p = axis_parts(x, y, z, w);
+    // v·(1/|v|) with a division, as the scalar (then the axis is its value bit for bit).
+    const T r = T(1) / select(p.zero, T(1), p.s);
+    ax = select(p.zero, T(1), p.vx * r);
+    ay = select(p.zero, T(0), p.vy * r);
+    az = select(p.zero, T(0), p.vz * r);
+    // The scalar's atan2 (atan2_rounded: atan2_float, atan2_compensated<double>), vector form.
+    if constexpr (std::is_same_v<T, float>)
+        angle = T(2) * orient::detail::atan2_float<true>(p.s, p.w);
+    else
+        angle = T(2) * orient::detail::atan2_compensated<T, true>(p.s, p.w);
+    const bool rejected = quat_axis_rejected(x, y, z, w);
+    angle = mark_rejected(rejected, angle);
+    return rejected;
+}
+
+/// One element of to_rotation_vector(Quat), in D (double for float input, as the scalar):
+/// v·2·atan2(|v|, w)/|v| (identity: 0).
+template<class T, class D>
+ORIENT_BATCH_ALWAYS_INLINE bool quat_rotation_vector_element(T x, T y, T z, T w, T& rx, T& ry,
+                                                             T& rz) {
+    const AxisParts<D> p = axis_parts(D(x), D(y), D(z), D(w));
+    const D f =
+        select(p.zero, D(0), D(2) * orient::detail::atan2_compensated<D, true>(p.s, p.w) * p.inv);
+    const bool rejected = quat_axis_rejected(D(x), D(y), D(z), D(w));
+    rx = static_cast<T>(mark_rejected(rejected, p.vx * f));
+    ry = static_cast<T>(p.vy * f), rz = static_cast<T>(p.vz * f);
+    return rejected;
+}
+
+/// The block loop of the AoS calls: for each block of up to angle_block elements in [begin, end),
+/// load(e, i) copies element i into slot e of the component arrays `in`, the kernel converts
+/// them into `out` (returning whether any element was rejected), store(e, i) copies slot e out to
+/// element i, and fix(out, e, i) redoes element i by the scalar conversion when slot e is marked
+/// (mark_rejected).
+template<class T, int In, int Out, class Load, class Kernel, class Store, class Fix>
+inline void angle_blocks(std::size_t begin, std::size_t end, Load load, Kernel kernel, Store store,
+                         Fix fix) {
+    constexpr std::size_t B = angle_block;
+    alignas(64) T in[In][B], out[Out][B];
+    for (std::size_t b = begin; b < end; b += B) {
+        const std::size_t m = std::min(B, end - b);
+        for (std::size_t e = 0; e < m; ++e)
+            load(in, e, b + e);
+        const bool rejected = kernel(in, out, m);
+        for (std::size_t e = 0; e < m; ++e)
+            store(out, e, b + e);
+        if (rejected)
+            for (std::size_t e = 0; e < m; ++e)
+                fix(out, e, b + e);
+    }
+}
+
 } // namespace detail
 
-/// out[i] = to_quat(aa[i]) (w ≥ 0). Precondition: unit axes.
+/// out[i] = to_quat(aa[i]) (w ≥ 0): for float and double by the vectorised kernel (within a few
+/// ulps of the scalar result; see the file comment), for other types bit for bit. Precondition:
+/// unit axes (any angle; angles beyond 2^22 and non-finite ones get the scalar's result).
 template<Scalar T>
 inline void to_quat(std::type_identity_t<std::span<const AxisAngle<T>>> aa, std::span<Quat<T>> out,
                     const parallel& policy = parallel()) {
-    detail::convert_each<AxisAngle<T>, Quat<T>>(
-        "to_quat", aa, out, policy, [](const AxisAngle<T>& a) { return orient::to_quat(a); });
+    if constexpr (!detail::angles_vectorised<T>) {
+        detail::convert_each<AxisAngle<T>, Quat<T>>(
+            "to_quat", aa, out, policy, [](const AxisAngle<T>& a) { return orient::to_quat(a); });
+    } else {
+        detail::check_sizes("to_quat", aa.size(), out.size());
+        const AxisAngle<T>* pa = aa.data();
+        Quat<T>* po = out.data();
+        using Block = T[detail::angle_block];
+        detail::run(
+            policy, aa.size(),
+            [=](std::size_t begin, std::size_t end) {
+                detail::angle_blocks<T, 4, 4>(
+                    begin, end,
+                    [pa](Block* c, std::size_t e, std::size_t i) {
+                        c[0][e] = pa[i].axis.x, c[1][e] = pa[i].axis.y, c[2][e] = pa[i].axis.z,
+                        c[3][e] = pa[i].angle;
+                    },
+                    [](Block* c, Block* o, std::size_t m) {
+                        int rejected = 0;
+                        ORIENT_BATCH_INDEPENDENT
+                        for (std::size_t e = 0; e < m; ++e)
+                            rejected |= int(detail::axis_angle_quat_element(
+                                c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
+                                o[3][e]));
+                        return rejected != 0;
+                    },
+                    [po](Block* o, std::size_t e, std::size_t i) {
+                        po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
+                    },
+                    [pa, po](Block* o, std::size_t e, std::size_t i) {
+                        if (detail::is_marked(o[3][e])) po[i] = orient::to_quat(pa[i]);
+                    });
+            },
+            detail::cheap_elements_per_thread);
+    }
 }
 
-/// out[i] = to_axis_angle(q[i]): unit axis, angle in [0, π].
+/// out[i] = to_axis_angle(q[i]): unit axis, angle in [0, π]; for float and double by the
+/// vectorised kernel (within a few ulps of the scalar result; see the file comment), for other
+/// types bit for bit. Precondition: q[i] finite and non-zero (need not be unit).
 template<Scalar T>
 inline void to_axis_angle(std::type_identity_t<std::span<const Quat<T>>> q,
                           std::span<AxisAngle<T>> out, const parallel& policy = parallel()) {
-    detail::convert_each<Quat<T>, AxisAngle<T>>(
-        "to_axis_angle", q, out, policy, [](const Quat<T>& a) { return orient::to_axis_angle(a); });
+    if constexpr (!detail::angles_vectorised<T>) {
+        detail::convert_each<Quat<T>, AxisAngle<T>>(
+            "to_axis_angle", q, out, policy,
+            [](const Quat<T>& a) { return orient::to_axis_angle(a); });
+    } else {
+        detail::check_sizes("to_axis_angle", q.size(), out.size());
+        const Quat<T>* pq = q.data();
+        AxisAngle<T>* po = out.data();
+        using Block = T[detail::angle_block];
+        detail::run(
+            policy, q.size(),
+            [=](std::size_t begin, std::size_t end) {
+                detail::angle_blocks<T, 4, 4>(
+                    begin, end,
+                    [pq](Block* c, std::size_t e, std::size_t i) {
+                        c[0][e] = pq[i].x, c[1][e] = pq[i].y, c[2][e] = pq[i].z, c[3][e] = pq[i].w;
+                    },
+                    [](Block* c, Block* o, std::size_t m) {
+                        int rejected = 0;
+                        ORIENT_BATCH_INDEPENDENT
+                        for (std::size_t e = 0; e < m; ++e)
+                            rejected |= int(detail::quat_axis_angle_element(
+                                c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
+                                o[3][e]));
+                        return rejected != 0;
+                    },
+                    [po](Block* o, std::size_t e, std::size_t i) {
+                        po[i] = AxisAngle<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}, o[3][e]};
+                    },
+                    [pq, po](Block* o, std::size_t e, std::size_t i) {
+                        if (detail::is_marked(o[3][e])) po[i] = orient::to_axis_angle(pq[i]);
+                    });
+            },
+            detail::costly_elements_per_thread);
+    }
 }
 
-/// out[i] = to_quat(rv[i]) (w ≥ 0).
+/// out[i] = to_quat(rv[i]) (w ≥ 0): for float and double by the vectorised kernel (within a few
+/// ulps of the scalar result; see the file comment), for other types bit for bit. Any finite r.
 template<Scalar T>
 inline void to_quat(std::type_identity_t<std::span<const RotationVector<T>>> rv,
                     std::span<Quat<T>> out, const parallel& policy = parallel()) {
-    detail::convert_each<RotationVector<T>, Quat<T>>(
-        "to_quat", rv, out, policy, [](const RotationVector<T>& r) { return orient::to_quat(r); });
+    if constexpr (!detail::angles_vectorised<T>) {
+        detail::convert_each<RotationVector<T>, Quat<T>>(
+            "to_quat", rv, out, policy,
+            [](const RotationVector<T>& r) { return orient::to_quat(r); });
+    } else {
+        detail::check_sizes("to_quat", rv.size(), out.size());
+        const RotationVector<T>* pr = rv.data();
+        Quat<T>* po = out.data();
+        using Block = T[detail::angle_block];
+        // orient::detail::sinc's threshold, (2520 ε)^(1/6), by the same expression.
+        const T threshold = std::pow(T(2520) * epsilon<T>(), T(1) / T(6));
+        detail::run(
+            policy, rv.size(),
+            [=](std::size_t begin, std::size_t end) {
+                detail::angle_blocks<T, 3, 4>(
+                    begin, end,
+                    [pr](Block* c, std::size_t e, std::size_t i) {
+                        c[0][e] = pr[i].v.x, c[1][e] = pr[i].v.y, c[2][e] = pr[i].v.z;
+                    },
+                    [threshold](Block* c, Block* o, std::size_t m) {
+                        int rejected = 0;
+                        ORIENT_BATCH_INDEPENDENT
+                        for (std::size_t e = 0; e < m; ++e)
+                            rejected |= int(detail::rotation_vector_quat_element(
+                                c[0][e], c[1][e], c[2][e], threshold, o[0][e], o[1][e], o[2][e],
+                                o[3][e]));
+                        return rejected != 0;
+                    },
+                    [po](Block* o, std::size_t e, std::size_t i) {
+                        po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
+                    },
+                    [pr, po](Block* o, std::size_t e, std::size_t i) {
+                        if (detail::is_marked(o[3][e])) po[i] = orient::to_quat(pr[i]);
+                    });
+            },
+            detail::cheap_elements_per_thread);
+    }
 }
 
-/// out[i] = to_rotation_vector(q[i]), |out[i]| ≤ π.
+/// out[i] = to_rotation_vector(q[i]), |out[i]| ≤ π: for float and double by the vectorised kernel
+/// (float computed in double and rounded once, as the scalar; within a few ulps of the scalar
+/// result: see the file comment), for other types bit for bit. Precondition: q[i] finite and
+/// non-zero (need not be unit).
 template<Scalar T>
 inline void to_rotation_vector(std::type_identity_t<std::span<const Quat<T>>> q,
                                std::span<RotationVector<T>> out,
                                const parallel& policy = parallel()) {
-    detail::convert_each<Quat<T>, RotationVector<T>>(
-        "to_rotation_vector", q, out, policy,
-        [](const Quat<T>& a) { return orient::to_rotation_vector(a); });
+    if constexpr (!detail::angles_vectorised<T>) {
+        detail::convert_each<Quat<T>, RotationVector<T>>(
+            "to_rotation_vector", q, out, policy,
+            [](const Quat<T>& a) { return orient::to_rotation_vector(a); });
+    } else {
+        detail::check_sizes("to_rotation_vector", q.size(), out.size());
+        const Quat<T>* pq = q.data();
+        RotationVector<T>* po = out.data();
+        using Block = T[detail::angle_block];
+        detail::run(
+            policy, q.size(),
+            [=](std::size_t begin, std::size_t end) {
+                detail::angle_blocks<T, 4, 3>(
+                    begin, end,
+                    [pq](Block* c, std::size_t e, std::size_t i) {
+                        c[0][e] = pq[i].x, c[1][e] = pq[i].y, c[2][e] = pq[i].z, c[3][e] = pq[i].w;
+                    },
+                    [](Block* c, Block* o, std::size_t m) {
+                        int rejected = 0;
+                        ORIENT_BATCH_INDEPENDENT
+                        for (std::size_t e = 0; e < m; ++e)
+                            rejected |= int(detail::quat_rotation_vector_element<T, double>(
+                                c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e]));
+                        return rejected != 0;
+                    },
+                    [po](Block* o, std::size_t e, std::size_t i) {
+                        po[i] = RotationVector<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}};
+                    },
+                    [pq, po](Block* o, std::size_t e, std::size_t i) {
+                        if (detail::is_marked(o[0][e])) po[i] = orient::to_rotation_vector(pq[i]);
+                    });
+            },
+            detail::costly_elements_per_thread);
+    }
 }
 
 } // namespace orient::batch

@@ -17,8 +17,15 @@
 //   are then the same rotation within the lock tolerance). Quaternions whose squared norm lies
 //   outside [2^−500, 2^500] (double) or [2^−60, 2^60] (float), or that are not finite, are
 //   recomputed by the scalar to_euler after the vector loop.
-// - to_euler, other scalar types, and to_quat: the scalar functions element by element, equal
-//   to them bit for bit (sin and cos per element are not vectorised).
+// - to_quat, float and double: a vectorised kernel (no branch in its loop) computing the scalar
+//   to_quat's product (orient::detail::axis_rotation_product: the same products and sums in the
+//   same order) from the half-angles' sin and cos by orient's branch-free sincos
+//   (orient/detail/sincos.hpp), made canonical (w ≥ 0); so an element equals the scalar to_quat
+//   within a few ulps (tests/batch_angles_test.cpp measures it). Angles whose half lies outside
+//   sincos's range (|angle| > 2^22) or is not finite, and results with w = 0 exactly (the tie-break
+//   of canonical()), are recomputed by the scalar to_quat after the vector loop.
+// - to_euler and to_quat, other scalar types: the scalar functions element by element, equal to
+//   them bit for bit.
 // Three-axis sequences only (invalid_input for one- and two-axis ones: use the scalar to_euler,
 // whose result is a projection). Every array of a call has the same length (invalid_input
 // otherwise).
@@ -26,6 +33,8 @@
 
 #include "../convert/euler.hpp"
 #include "../detail/atan2.hpp"
+#include "../detail/sincos.hpp"
+#include "axis_angle.hpp"
 #include "inverse_sqrt.hpp"
 #include "loop.hpp"
 #include "select.hpp"
@@ -264,6 +273,91 @@ inline constexpr std::size_t euler_block = 256;
 template<class T>
 inline constexpr bool euler_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
 
+/// A three-axis sequence decoded for to_quat, as orient::detail::axis_rotation_product and
+/// three_axis_quat compose it: the factors u0 ⊗ u1 ⊗ u2 about axes b0, b1, b2 with angles the
+/// sequence's (first, second, third) for intrinsic sequences and (third, second, first) for
+/// extrinsic ones; (a, b, d) the indices of b0, b1 and the remaining axis, σ = ±1 with
+/// e_a × e_b = σ e_d, and whether b2 = e_d (Tait–Bryan) or e_a (proper Euler).
+struct EulerQuatLayout {
+    bool intrinsic, tait;
+    int a, b, d;
+    int sigma;
+    explicit EulerQuatLayout(const EulerSequence& s) : intrinsic(s.is_intrinsic()) {
+        const Axis b0 = intrinsic ? s.axis(0) : s.axis(2), b1 = s.axis(1),
+                   b2 = intrinsic ? s.axis(2) : s.axis(0);
+        a = index(b0), b = index(b1), d = 3 - a - b;
+        sigma = (b - a + 3) % 3 == 1 ? 1 : -1;
+        tait = index(b2) == d;
+    }
+};
+
+/// Whether the Euler to_quat kernel leaves the element to the scalar pass: a half-angle outside
+/// sincos's range (or not finite), or w = 0 (canonical()'s tie-break).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool euler_quat_rejected(T e0, T e1, T e2, T w) {
+    using orient::detail::sincos_reduces;
+    const bool r0 = sincos_reduces(e0 / T(2)), r1 = sincos_reduces(e1 / T(2)),
+               r2 = sincos_reduces(e2 / T(2));
+    return (!r0) | (!r1) | (!r2) | (w == T(0));
+}
+
+/// One element of the Euler to_quat kernel: the product of orient::detail::axis_rotation_product
+/// (the same products and sums, in the same order) of the factors' angles t0, t1, t2, with
+/// sin and cos by orient's sincos, made canonical (w ≥ 0); v0, v1, v2 are the components at
+/// indices a, b, d.
+template<class T, bool Tait>
+ORIENT_BATCH_ALWAYS_INLINE void euler_quat_element(T t0, T t1, T t2, T sigma, T& v0, T& v1, T& v2,
+                                                   T& w) {
+    const auto u0 = orient::detail::sincos<T, true>(t0 / T(2));
+    const auto u1 = orient::detail::sincos<T, true>(t1 / T(2));
+    const auto u2 = orient::detail::sincos<T, true>(t2 / T(2));
+    const T c0 = u0.cos, s0 = u0.sin, c1 = u1.cos, s1 = u1.sin, c2 = u2.cos, s2 = u2.sin;
+    const T pw = c0 * c1, p0 = s0 * c1, p1 = c0 * s1, p2 = sigma * (s0 * s1);
+    T qw, q0, q1, q2;
+    if constexpr (Tait) {
+        qw = pw * c2 - s2 * p2;
+        q0 = p0 * c2 + sigma * (s2 * p1);
+        q1 = p1 * c2 - sigma * (s2 * p0);
+        q2 = p2 * c2 + s2 * pw;
+    } else {
+        qw = pw * c2 - s2 * p0;
+        q0 = p0 * c2 + s2 * pw;
+        q1 = p1 * c2 + sigma * (s2 * p2);
+        q2 = p2 * c2 - sigma * (s2 * p1);
+    }
+    const T sg = canonical_sign(qw);
+    v0 = q0 * sg, v1 = q1 * sg, v2 = q2 * sg, w = qw * sg;
+}
+
+/// The Euler to_quat kernel over elements [0, n): the sequence's angles in three arrays, the
+/// quaternions into four (x, y, z, w). Returns whether any element is to be recomputed by the
+/// scalar pass (euler_quat_rejected); those have w marked (NaN, mark_rejected).
+template<class T, bool Tait>
+inline bool euler_quat_kernel(const EulerQuatLayout& L, const T* e0, const T* e1, const T* e2,
+                              std::size_t n, T* ox, T* oy, T* oz, T* ow) {
+    const T* t0 = L.intrinsic ? e0 : e2;
+    const T* t2 = L.intrinsic ? e2 : e0;
+    T* o[3] = {ox, oy, oz};
+    T *v0 = o[L.a], *v1 = o[L.b], *v2 = o[L.d];
+    const T sigma = T(L.sigma);
+    int rejected = 0;
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < n; ++e) {
+        euler_quat_element<T, Tait>(t0[e], e1[e], t2[e], sigma, v0[e], v1[e], v2[e], ow[e]);
+        const bool r = euler_quat_rejected(e0[e], e1[e], e2[e], ow[e]);
+        ow[e] = mark_rejected(r, ow[e]);
+        rejected |= int(r);
+    }
+    return rejected != 0;
+}
+
+template<class T>
+inline bool euler_quat_kernel(const EulerQuatLayout& L, const T* e0, const T* e1, const T* e2,
+                              std::size_t n, T* ox, T* oy, T* oz, T* ow) {
+    return L.tait ? euler_quat_kernel<T, true>(L, e0, e1, e2, n, ox, oy, oz, ow)
+                  : euler_quat_kernel<T, false>(L, e0, e1, e2, n, ox, oy, oz, ow);
+}
+
 } // namespace detail
 
 /// out[i] = to_euler(q[i], s, lock_tolerance).angles and locked[i] (when `locked` is not empty)
@@ -348,8 +442,10 @@ inline void to_euler(std::type_identity_t<QuatSoA<const T>> q, const EulerSequen
         detail::costly_elements_per_thread);
 }
 
-/// out[i] = to_quat(EulerAngles(s, angles[i])) (w ≥ 0). Throws invalid_input for a sequence of
-/// fewer than three axes.
+/// out[i] = to_quat(EulerAngles(s, angles[i])) (w ≥ 0): for float and double by the vectorised
+/// kernel (within a few ulps of the scalar result; see the file comment), for other types bit
+/// for bit. Any angles (those beyond 2^22 and non-finite ones get the scalar's result). Throws
+/// invalid_input for a sequence of fewer than three axes.
 template<Scalar T>
 inline void to_quat(std::type_identity_t<std::span<const std::array<T, 3>>> angles,
                     const EulerSequence& s, std::span<Quat<T>> out,
@@ -360,16 +456,44 @@ inline void to_quat(std::type_identity_t<std::span<const std::array<T, 3>>> angl
     const bool intrinsic = s.is_intrinsic();
     const std::array<T, 3>* pa = angles.data();
     Quat<T>* po = out.data();
-    detail::run(
-        policy, angles.size(),
-        [=](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i)
-                po[i] = detail::quat_of(pa[i][0], pa[i][1], pa[i][2], a0, a1, a2, intrinsic);
-        },
-        detail::costly_elements_per_thread);
+    if constexpr (detail::angles_vectorised<T>) {
+        const detail::EulerQuatLayout L(s);
+        using Block = T[detail::angle_block];
+        detail::run(
+            policy, angles.size(),
+            [=](std::size_t begin, std::size_t end) {
+                detail::angle_blocks<T, 3, 4>(
+                    begin, end,
+                    [pa](Block* c, std::size_t e, std::size_t i) {
+                        c[0][e] = pa[i][0], c[1][e] = pa[i][1], c[2][e] = pa[i][2];
+                    },
+                    [L](Block* c, Block* o, std::size_t m) {
+                        return detail::euler_quat_kernel<T>(L, c[0], c[1], c[2], m, o[0], o[1],
+                                                            o[2], o[3]);
+                    },
+                    [po](Block* o, std::size_t e, std::size_t i) {
+                        po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
+                    },
+                    [=](Block* o, std::size_t e, std::size_t i) {
+                        if (detail::is_marked(o[3][e]))
+                            po[i] = detail::quat_of(pa[i][0], pa[i][1], pa[i][2], a0, a1, a2,
+                                                    intrinsic);
+                    });
+            },
+            detail::costly_elements_per_thread);
+    } else {
+        detail::run(
+            policy, angles.size(),
+            [=](std::size_t begin, std::size_t end) {
+                for (std::size_t i = begin; i < end; ++i)
+                    po[i] = detail::quat_of(pa[i][0], pa[i][1], pa[i][2], a0, a1, a2, intrinsic);
+            },
+            detail::costly_elements_per_thread);
+    }
 }
 
-/// The same, structure of arrays.
+/// The same, structure of arrays. `out` may be the very arrays of `angles` (in place: first,
+/// second, third as three of x, y, z, w, each element's angles read before it is written).
 template<Scalar T>
 inline void to_quat(std::type_identity_t<EulerAnglesSoA<const T>> angles, const EulerSequence& s,
                     const QuatSoA<T>& out, const parallel& policy = parallel()) {
@@ -379,15 +503,43 @@ inline void to_quat(std::type_identity_t<EulerAnglesSoA<const T>> angles, const 
     const bool intrinsic = s.is_intrinsic();
     const T *e0 = angles.first.data(), *e1 = angles.second.data(), *e2 = angles.third.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    detail::run(
-        policy, angles.size(),
-        [=](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i) {
-                const Quat<T> q = detail::quat_of(e0[i], e1[i], e2[i], a0, a1, a2, intrinsic);
-                ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-            }
-        },
-        detail::costly_elements_per_thread);
+    if constexpr (detail::angles_vectorised<T>) {
+        const detail::EulerQuatLayout L(s);
+        detail::run(
+            policy, angles.size(),
+            [=](std::size_t begin, std::size_t end) {
+                // The angles of each block are copied first (the output may be the input), and
+                // the kernel writes straight into the output.
+                constexpr std::size_t B = detail::angle_block;
+                alignas(64) T c[3][B];
+                for (std::size_t b = begin; b < end; b += B) {
+                    const std::size_t m = std::min(B, end - b);
+                    std::copy(e0 + b, e0 + b + m, c[0]);
+                    std::copy(e1 + b, e1 + b + m, c[1]);
+                    std::copy(e2 + b, e2 + b + m, c[2]);
+                    if (!detail::euler_quat_kernel<T>(L, c[0], c[1], c[2], m, ox + b, oy + b,
+                                                      oz + b, ow + b))
+                        continue;
+                    for (std::size_t e = 0; e < m; ++e)
+                        if (detail::is_marked(ow[b + e])) {
+                            const Quat<T> q =
+                                detail::quat_of(c[0][e], c[1][e], c[2][e], a0, a1, a2, intrinsic);
+                            ox[b + e] = q.x, oy[b + e] = q.y, oz[b + e] = q.z, ow[b + e] = q.w;
+                        }
+                }
+            },
+            detail::costly_elements_per_thread);
+    } else {
+        detail::run(
+            policy, angles.size(),
+            [=](std::size_t begin, std::size_t end) {
+                for (std::size_t i = begin; i < end; ++i) {
+                    const Quat<T> q = detail::quat_of(e0[i], e1[i], e2[i], a0, a1, a2, intrinsic);
+                    ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+                }
+            },
+            detail::costly_elements_per_thread);
+    }
 }
 
 } // namespace orient::batch

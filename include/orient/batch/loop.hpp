@@ -1,16 +1,18 @@
 // orient/batch/loop.hpp: how orient's batch kernels loop: the vectorisation hint and the
-// execution policy (single thread, or the span split in chunks over std::threads).
+// execution policy (single thread, or the span split in chunks over a pool of worker threads).
 //
 // Every batch kernel is a plain loop over element indices with no branch in its body, so the
 // compiler vectorises it at -O2/-O3 (SSE2 on any x86-64, AVX2/AVX-512 with -march=native); the
 // library itself needs no particular -march and no OpenMP.
 #pragma once
 
+#include "thread_pool.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <exception>
+#include <mutex>
 #include <thread>
-#include <vector>
 
 /// Placed before a kernel loop: tells the compiler that iterations are independent, so it need not
 /// version the loop for aliasing between the many spans (more than GCC checks at run time).
@@ -27,19 +29,34 @@
 namespace orient::batch {
 
 /// Execution policy of a batch call: `threads` = 1 (the default) runs on the calling thread;
-/// `parallel(n)` splits the elements into up to n contiguous chunks, runs all but one of them on
-/// new std::threads and one on the calling thread, and returns when all are done. Each element is
-/// computed by the same code either way, so the results are bit for bit those of one thread,
-/// except where the compiler contracts multiply-adds into FMA (-march=native, -mfma): then the
-/// vector loop and its scalar remainder may round an element differently by an ulp, and chunk
-/// edges decide which of the two computes it (-ffp-contract=off restores bit equality).
-/// A thread costs some 10–50 µs to start, so each chunk gets at least `min_elements_per_thread`
-/// elements (fewer threads for smaller arrays). 0, the default, lets each kernel choose by its
-/// cost per element: detail::cheap_elements_per_thread (2^18) for the kernels of a few cycles per
-/// element (products, rotations, matrices, normalize, nlerp, fast slerp), for which two threads
-/// pay only on large arrays (and, memory-bound, not much even then), and
-/// detail::costly_elements_per_thread (2^12) for those of tens of cycles or more (Euler angles,
-/// accurate slerp, axis-angle and rotation vectors).
+/// `parallel(n)` splits the elements into up to n contiguous chunks (edges multiples of 64
+/// elements), runs chunk 0 on the calling thread and the others on orient's worker threads, and
+/// returns when all are done. An exception thrown by a chunk is rethrown once every chunk has
+/// finished (the lowest chunk's, when several throw).
+///
+/// The workers are started on the first parallel call and reused by every later one (one pool per
+/// program, joined at exit; grown to n − 1 workers for the largest n asked for, at most 255: the
+/// chunks of a larger n are shared out among those). Handing a call to them costs a wake-up, some
+/// µs (less when calls follow each other closely: an idle worker polls for 50 µs before it
+/// sleeps). The calling thread also runs every chunk that no worker has started by the time its
+/// own is done. The pool runs one call at a time: a call made while it is busy (from another
+/// thread, or from inside a kernel of a parallel call) runs its chunks one after the other on its
+/// own thread, so concurrent and nested calls work and never wait for one another. After fork()
+/// the child has no workers; its parallel calls run every chunk on the calling thread.
+///
+/// Each element is computed by the same code however the chunks are run, so the results are bit
+/// for bit those of one thread, except where the compiler contracts multiply-adds into FMA
+/// (-march=native, -mfma): then the vector loop and its scalar remainder may round an element
+/// differently by an ulp, and chunk edges decide which of the two computes it (-ffp-contract=off
+/// restores bit equality; the chunk edges depend only on n, `threads` and the minimum below).
+/// There are at most n / `min_elements_per_thread` chunks (fewer threads for smaller arrays), so
+/// a chunk has about that many elements at least (the last one may be shorter).
+/// 0, the default, lets each kernel choose by its cost per element:
+/// detail::cheap_elements_per_thread (2^18) for the kernels of a few cycles per element
+/// (products, rotations, matrices, normalize, nlerp, fast slerp), for which two threads pay only
+/// on large arrays (and, memory-bound, not much even then), and detail::costly_elements_per_thread
+/// (2^12) for those of tens of cycles or more (Euler angles, accurate slerp, axis-angle and
+/// rotation vectors).
 struct parallel {
     unsigned threads = 1;
     std::size_t min_elements_per_thread = 0;
@@ -58,11 +75,51 @@ struct parallel {
 namespace detail {
 
 /// Calls kernel(begin, end) on [0, n) split as `policy` says (`automatic_per_thread`: the
-/// kernel's own minimum chunk, for policy.min_elements_per_thread = 0). Chunk edges are multiples
-/// of 64 elements so that no two threads write the same cache line of a float or double array. An
-/// exception thrown by a chunk is rethrown here after every thread has joined.
+/// kernel's own minimum chunk, for policy.min_elements_per_thread = 0): chunks of
+/// ⌈⌈n / threads⌉ / 64⌉ · 64 elements, the last one shorter, threads = min(policy.threads,
+/// max(1, n / minimum)); a single chunk (n = 0 included) is one call kernel(0, n) on the calling
+/// thread. Chunk edges are multiples of 64 elements so that no two threads write the same cache
+/// line of a float or double array. The chunks run on the worker pool (batch/thread_pool.hpp) or,
+/// when it is busy, one after the other on the calling thread; either way every chunk runs, and
+/// an exception thrown by one (the lowest chunk's, when several throw) is rethrown here after all
+/// have finished.
 inline constexpr std::size_t cheap_elements_per_thread = std::size_t(1) << 18;
 inline constexpr std::size_t costly_elements_per_thread = std::size_t(1) << 12;
+
+/// One parallel call of detail::run: the kernel, the chunking and the first exception.
+template<class Kernel>
+class chunked_call {
+public:
+    chunked_call(const Kernel& kernel, std::size_t n, std::size_t chunk)
+        : kernel_(kernel), n_(n), chunk_(chunk) {}
+
+    /// worker_pool::chunk_function: runs chunk c of the chunked_call at `self`.
+    static void run_chunk(void* self, std::size_t c) noexcept {
+        auto& call = *static_cast<chunked_call*>(self);
+        const std::size_t begin = c * call.chunk_, end = std::min(call.n_, begin + call.chunk_);
+        try {
+            call.kernel_(begin, end);
+        } catch (...) {
+            const std::lock_guard<std::mutex> lock(call.error_mutex_);
+            if (c < call.error_chunk_) {
+                call.error_ = std::current_exception();
+                call.error_chunk_ = c;
+            }
+        }
+    }
+
+    /// Rethrows the exception of the lowest chunk that threw, if any (after all have finished).
+    void rethrow_error() const {
+        if (error_) std::rethrow_exception(error_);
+    }
+
+private:
+    const Kernel& kernel_;
+    std::size_t n_, chunk_;
+    std::mutex error_mutex_;
+    std::exception_ptr error_;
+    std::size_t error_chunk_ = std::size_t(-1);
+};
 
 template<class Kernel>
 inline void run(const parallel& policy, std::size_t n, const Kernel& kernel,
@@ -71,34 +128,19 @@ inline void run(const parallel& policy, std::size_t n, const Kernel& kernel,
     const std::size_t per =
         policy.min_elements_per_thread == 0 ? automatic_per_thread : policy.min_elements_per_thread;
     threads = std::min(threads, std::max<std::size_t>(1, n / per));
-    if (threads <= 1) {
+    constexpr std::size_t align = 64;
+    const std::size_t chunk = ((n + threads - 1) / threads + align - 1) / align * align;
+    const std::size_t chunks = threads <= 1 ? 1 : (n + chunk - 1) / chunk;
+    if (chunks <= 1) {
         kernel(std::size_t(0), n);
         return;
     }
-    constexpr std::size_t align = 64;
-    const std::size_t chunk = ((n + threads - 1) / threads + align - 1) / align * align;
-    std::vector<std::thread> workers;
-    std::vector<std::exception_ptr> errors(threads);
-    workers.reserve(threads - 1);
-    for (std::size_t t = 1; t < threads; ++t) {
-        const std::size_t b = std::min(n, t * chunk), e = std::min(n, b + chunk);
-        workers.emplace_back([&kernel, &errors, t, b, e] {
-            try {
-                kernel(b, e);
-            } catch (...) {
-                errors[t] = std::current_exception();
-            }
-        });
-    }
-    try {
-        kernel(std::size_t(0), std::min(n, chunk));
-    } catch (...) {
-        errors[0] = std::current_exception();
-    }
-    for (auto& w : workers)
-        w.join();
-    for (const auto& e : errors)
-        if (e) std::rethrow_exception(e);
+    chunked_call<Kernel> call(kernel, n, chunk);
+    worker_pool* const pool = shared_pool();
+    if (pool == nullptr || !pool->try_run(&chunked_call<Kernel>::run_chunk, &call, chunks))
+        for (std::size_t c = 0; c < chunks; ++c)
+            chunked_call<Kernel>::run_chunk(&call, c);
+    call.rethrow_error();
 }
 
 } // namespace detail

@@ -1,0 +1,282 @@
+// orient/batch/thread_pool.hpp: the persistent worker threads that run the chunks of a
+// batch::parallel call (detail::run in batch/loop.hpp). Internal: nothing here is public API.
+//
+// One pool per program (a function-local static, so per shared library when orient is compiled
+// into several with hidden visibility), created on the first call that runs chunks in parallel
+// and grown, never shrunk, to the largest number of helpers a call has asked for (at most
+// max_workers). Its destructor, at static destruction, stops and joins every worker.
+//
+// A call hands the pool a chunk function, a context and a chunk count. The pool runs one call at
+// a time (`busy_`): a call that finds the pool busy (another user thread's call, or a kernel of
+// the running call that itself calls a parallel batch function) gets `false` back and its caller
+// runs the chunks itself, so no call ever waits for another and nesting cannot deadlock.
+//
+// Chunks are claimed through one 64-bit ticket, (chunk count << 32) | next chunk, by
+// compare-and-swap: the calling thread takes chunk 0, then every chunk still unclaimed when it
+// finishes (a worker that has not woken up yet costs nothing but its share of the work), and the
+// workers take the others. A worker reads the call's function and context only after its claim
+// succeeded, and the call does not return (nor the next one overwrite them) before every claimed
+// chunk has finished, so a worker waking late can never run a chunk of a finished call.
+//
+// Worker k (from 0) takes chunks only of calls of more than k + 1 chunks, so a call of c chunks
+// wakes and occupies workers 0 … c − 2 only, however large an earlier call grew the pool.
+//
+// Waiting: a worker that finds nothing to claim spins for worker_spin (a batch function called in
+// a loop hands it the next call without a futex wake-up), then sleeps on its own condition
+// variable; the calling thread, done with its chunks, spins for caller_spin on the count of
+// finished chunks, then sleeps too. The "sleeping" flags are sequentially consistent atomics
+// checked by both sides (a wake-up is sent only to a sleeper, and none is lost). The spins, 50 µs,
+// are a compromise measured on a shared 2-vCPU machine with calls of ~600 µs of work: without a
+// spin the sleeping worker often woke too late to take its chunk (1.00×), with 20–100 µs the
+// two threads gave 1.96–1.98×; longer spins (500 µs) cost more than they saved once the
+// machine was loaded, and every spin is CPU time taken from the program between its calls.
+//
+// fork(): the child has none of the parent's workers. A pthread_atfork handler marks the child,
+// whose parallel calls then run their chunks one after the other on the calling thread (the pool
+// is not touched: its locks may have been held by a parent's thread), and whose exit leaves the
+// pool as it is (no join of threads it does not have, no wait on their condition variables).
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <new>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#if defined(_MSC_VER) && (defined(_M_X64) || defined(_M_IX86))
+#include <intrin.h>
+#endif
+#if defined(__unix__) || defined(__APPLE__)
+#include <pthread.h>
+#define ORIENT_BATCH_HAS_ATFORK 1
+#endif
+
+namespace orient::batch::detail {
+
+/// A hint to the core that this thread is spinning (x86 `pause`, ARM `yield`): frees the
+/// pipeline for its hyper-thread sibling and saves power. A no-op elsewhere.
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(_MSC_VER) && (defined(_M_X64) || defined(_M_IX86))
+    _mm_pause();
+#elif defined(__aarch64__) || defined(__arm__)
+    __asm__ __volatile__("yield");
+#endif
+}
+
+/// Polls ready() for up to `budget`; true as soon as it holds, false when the time is up.
+template<class Ready>
+inline bool spin_until(const Ready& ready, std::chrono::nanoseconds budget) {
+    if (ready()) return true;
+    if (budget <= std::chrono::nanoseconds(0)) return false;
+    const auto deadline = std::chrono::steady_clock::now() + budget;
+    for (;;) {
+        for (int i = 0; i < 32; ++i) {
+            cpu_relax();
+            if (ready()) return true;
+        }
+        if (std::chrono::steady_clock::now() >= deadline) return false;
+    }
+}
+
+/// Set in the child of a fork() (by a pthread_atfork handler): the pool's workers are the
+/// parent's, and the child's parallel calls run their chunks on the calling thread.
+inline std::atomic<bool>& pool_in_forked_child() {
+    static constinit std::atomic<bool> forked{false};
+    return forked;
+}
+
+class worker_pool {
+public:
+    /// Runs chunk c of a call; must not throw (detail::run's trampoline catches).
+    using chunk_function = void (*)(void* context, std::size_t chunk) noexcept;
+
+    /// The most worker threads the pool starts: a call of more chunks shares them out among
+    /// these and its calling thread.
+    static constexpr std::size_t max_workers = 255;
+    /// How long an idle worker polls for the next call before it sleeps, and how long a calling
+    /// thread done with its own chunks polls for the workers' before it sleeps.
+    static constexpr std::chrono::microseconds worker_spin{50};
+    static constexpr std::chrono::microseconds caller_spin{50};
+
+    worker_pool() {
+#ifdef ORIENT_BATCH_HAS_ATFORK
+        pthread_atfork(nullptr, nullptr, [] { pool_in_forked_child().store(true); });
+#endif
+    }
+    worker_pool(const worker_pool&) = delete;
+    worker_pool& operator=(const worker_pool&) = delete;
+
+    ~worker_pool() {
+        stopping_.store(true);
+        for (const auto& w : workers_) {
+            { const std::lock_guard<std::mutex> lock(w->mutex); }
+            w->wake.notify_one();
+        }
+        for (const auto& w : workers_)
+            w->thread.join();
+    }
+
+    /// Runs run_chunk(context, c) for every c in [0, chunks) and returns true once all have
+    /// returned: chunk 0 and every chunk no worker has claimed by then on the calling thread, the
+    /// others on up to chunks − 1 workers. Returns false, having run nothing, when the pool is
+    /// running another call. Precondition: 2 ≤ chunks < 2^32.
+    bool try_run(chunk_function run_chunk, void* context, std::size_t chunks) {
+        if (busy_.exchange(true, std::memory_order_acquire)) return false;
+        grow(std::min(chunks - 1, max_workers));
+        function_ = run_chunk;
+        context_ = context;
+        finished_.store(0, std::memory_order_relaxed);
+        ticket_.store(std::uint64_t(chunks) << 32 | 1); // chunk 0 is the caller's
+        wake(chunks - 1);
+
+        run_chunk(context, 0);
+        std::size_t ran_here = 1;
+        std::uint64_t t = ticket_.load(std::memory_order_acquire);
+        while (next_of(t) < count_of(t)) {
+            if (ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
+                                              std::memory_order_acquire)) {
+                run_chunk(context, next_of(t));
+                ++ran_here;
+                t = ticket_.load(std::memory_order_acquire);
+            }
+        }
+
+        // Every chunk is claimed; wait for those the workers took.
+        const std::size_t by_workers = chunks - ran_here;
+        const auto all_finished = [&] { return finished_.load() == by_workers; };
+        if (!spin_until(all_finished, caller_spin)) {
+            std::unique_lock<std::mutex> lock(mutex_);
+            caller_sleeping_.store(true);
+            done_.wait(lock, all_finished);
+            caller_sleeping_.store(false);
+        }
+        busy_.store(false, std::memory_order_release);
+        return true;
+    }
+
+private:
+    static std::size_t count_of(std::uint64_t t) {
+        return std::size_t(t >> 32);
+    }
+    static std::size_t next_of(std::uint64_t t) {
+        return std::size_t(t & 0xffffffffu);
+    }
+
+    /// One worker thread: it takes chunks of calls of more than `index` + 1 chunks only, so
+    /// that a call wakes and keeps busy no more workers than it has chunks for.
+    struct worker {
+        std::mutex mutex;
+        std::condition_variable wake;
+        std::atomic<bool> sleeping{false};
+        std::thread thread;
+    };
+
+    /// Starts workers until there are `wanted` (called by the busy call only). A thread that
+    /// cannot be started (resource limits) leaves the pool smaller: the calling thread then runs
+    /// the chunks no worker takes.
+    void grow(std::size_t wanted) {
+        if (workers_.size() >= wanted) return;
+        const std::lock_guard<std::mutex> lock(mutex_);
+        try {
+            workers_.reserve(wanted);
+            while (workers_.size() < wanted) {
+                auto w = std::make_unique<worker>();
+                worker& slot = *w;
+                const std::size_t index = workers_.size();
+                slot.thread = std::thread([this, &slot, index] { work(slot, index); });
+                workers_.push_back(std::move(w));
+            }
+        } catch (const std::system_error&) {
+        } catch (const std::bad_alloc&) {
+        }
+    }
+
+    /// Wakes those of the first `wanted` workers that sleep, for the call just posted.
+    void wake(std::size_t wanted) {
+        wanted = std::min(wanted, workers_.size());
+        for (std::size_t i = 0; i < wanted; ++i) {
+            worker& w = *workers_[i];
+            if (!w.sleeping.load()) continue;
+            { const std::lock_guard<std::mutex> lock(w.mutex); }
+            w.wake.notify_one();
+        }
+    }
+
+    void work(worker& self, std::size_t index) {
+        // A chunk this worker may take: the call has one, and more than index + 1 in all.
+        const auto mine = [index](std::uint64_t t) {
+            return next_of(t) < count_of(t) && index + 1 < count_of(t);
+        };
+        const auto claimable = [&] { return mine(ticket_.load()) || stopping_.load(); };
+        for (;;) {
+            std::uint64_t t = ticket_.load(std::memory_order_acquire);
+            while (mine(t)) {
+                if (ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
+                                                  std::memory_order_acquire)) {
+                    function_(context_, next_of(t));
+                    finished_.fetch_add(1);
+                    if (caller_sleeping_.load()) {
+                        { const std::lock_guard<std::mutex> lock(mutex_); }
+                        done_.notify_one();
+                    }
+                    t = ticket_.load(std::memory_order_acquire);
+                }
+            }
+            if (stopping_.load()) return;
+            if (!spin_until(claimable, worker_spin)) {
+                std::unique_lock<std::mutex> lock(self.mutex);
+                self.sleeping.store(true);
+                self.wake.wait(lock, claimable);
+                self.sleeping.store(false);
+            }
+        }
+    }
+
+    // Written by the busy call before it posts the ticket, read by a worker after its claim.
+    chunk_function function_ = nullptr;
+    void* context_ = nullptr;
+
+    alignas(64) std::atomic<std::uint64_t> ticket_{0}; // polled by idle workers
+    alignas(64) std::atomic<std::size_t> finished_{0}; // workers' finished chunks of this call
+    std::atomic<bool> caller_sleeping_{false};
+    alignas(64) std::atomic<bool> busy_{false};
+    std::atomic<bool> stopping_{false};
+
+    std::mutex mutex_; // the caller's sleep on done_, and growing workers_
+    std::condition_variable done_;
+    std::vector<std::unique_ptr<worker>> workers_;
+};
+
+/// Set when the pool has been destroyed (static destruction): calls made after it, from
+/// destructors of statics created before the pool, run their chunks inline.
+inline constinit std::atomic<bool> pool_destroyed{false};
+
+/// The program's pool, created on first use; nullptr once it has been destroyed, and in the
+/// child of a fork().
+inline worker_pool* shared_pool() {
+    if (pool_destroyed.load(std::memory_order_acquire) ||
+        pool_in_forked_child().load(std::memory_order_relaxed))
+        return nullptr;
+    struct owner {
+        worker_pool* pool = new worker_pool;
+        ~owner() {
+            pool_destroyed.store(true, std::memory_order_release);
+            // A forked child's pool is left alone: its workers, and the waits on its condition
+            // variables, are the parent's (destroying them would wait for those threads).
+            if (!pool_in_forked_child().load()) delete pool;
+        }
+    };
+    static owner the;
+    return the.pool;
+}
+
+} // namespace orient::batch::detail

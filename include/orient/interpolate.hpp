@@ -162,6 +162,7 @@ template<Scalar T>
 inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
                      SlerpPath path = SlerpPath::shortest) {
     using std::sqrt;
+    if (t == T(0)) return a;
     const T d = dot(a, b);
     // e = −b where detail::path_end takes −b. Only the weight of b depends on it (a select the
     // compiler makes branch-free): were b itself chosen, the code after the choice would be
@@ -171,29 +172,19 @@ inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
                       : path == SlerpPath::longest ? !(d < T(0))
                                                    : d < T(0);
     const T tb = flip ? -t : t;
+    if (t == T(1)) return b * tb; // ±b exactly
+    const Quat<T> n = a * (T(1) - t) + b * tb;
+    const T n2 = dot(n, n);
+    const bool safe = detail::squared_norm_is_safe(n2);
     if constexpr (std::is_floating_point_v<T>) {
-        // The blend and its division are done first (IEEE arithmetic: no trap on 0 or NaN) and
-        // the rare cases, the end points included, overwrite the result after one test: one
-        // result, so the compiler can vectorise the division, and one well-predicted branch per
-        // call (18 % faster in a loop than testing t = 0 and t = 1 first).
-        const Quat<T> n = a * (T(1) - t) + b * tb;
-        const T n2 = dot(n, n);
+        // The division is done before the test (IEEE arithmetic: no trap on 0 or NaN) and the
+        // rare path overwrites it: one result, so the compiler can vectorise the division.
         Quat<T> r = n / sqrt(n2);
-        if (!detail::squared_norm_is_safe(n2) || t == T(0) || t == T(1)) [[unlikely]] {
-            if (t == T(0))
-                r = a;
-            else if (t == T(1))
-                r = b * tb; // ±b exactly
-            else
-                detail::nlerp_rare(r, a, b, t, path);
-        }
+        if (!safe) [[unlikely]]
+            detail::nlerp_rare(r, a, b, t, path);
         return r;
     } else {
-        if (t == T(0)) return a;
-        if (t == T(1)) return b * tb;
-        const Quat<T> n = a * (T(1) - t) + b * tb;
-        const T n2 = dot(n, n);
-        if (detail::squared_norm_is_safe(n2)) return n / sqrt(n2);
+        if (safe) return n / sqrt(n2);
         Quat<T> r;
         detail::nlerp_rare(r, a, b, t, path);
         return r;

@@ -9,7 +9,6 @@
 #include <cstring>
 #include <limits>
 #include <random>
-#include <vector>
 
 namespace {
 
@@ -67,37 +66,6 @@ TYPED_TEST(WrapAngle, SafeSquareBoundsLieInsideTheirLimits) {
     EXPECT_EQ(std::frexp(lo, &e), T(0.5));
     EXPECT_EQ(std::frexp(hi, &e), T(0.5));
     EXPECT_TRUE(std::isfinite(4 * hi * hi));
-}
-
-// squared_norm_is_safe for float and double compares bit patterns once; it must decide exactly as
-// the two comparisons 4·lo² ≤ n2 ≤ hi² do, at and next to both bounds, for zeros of both signs,
-// subnormals, negatives, infinities and NaNs of both signs, and across random bit patterns.
-TYPED_TEST(WrapAngle, SquaredNormIsSafeDecidesAsTheTwoComparisons) {
-    using T = TypeParam;
-    using L = std::numeric_limits<T>;
-    const T lo = orient::detail::SafeSquares<T>::lo(), hi = orient::detail::SafeSquares<T>::hi();
-    const T first = T(4) * (lo * lo), last = hi * hi;
-    const auto by_comparisons = [&](T n2) { return n2 >= first && n2 <= last; };
-    std::vector<T> cases = {
-        T(0),     -T(0),     L::denorm_min(), L::min(),       T(1),           T(0.5),         -T(1),
-        L::max(), -L::max(), L::infinity(),   -L::infinity(), L::quiet_NaN(), -L::quiet_NaN()};
-    for (const T b : {first, last, -first, -last})
-        for (const T x : {b, std::nextafter(b, L::infinity()), std::nextafter(b, -L::infinity())})
-            cases.push_back(x);
-    using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-    std::mt19937_64 rng(41);
-    for (int i = 0; i < 100000; ++i) {
-        const Bits bits = static_cast<Bits>(rng());
-        T x;
-        std::memcpy(&x, &bits, sizeof x);
-        cases.push_back(x);
-    }
-    for (const T x : cases)
-        EXPECT_EQ(orient::detail::squared_norm_is_safe(x), by_comparisons(x)) << x;
-    EXPECT_TRUE(orient::detail::squared_norm_is_safe(first));
-    EXPECT_TRUE(orient::detail::squared_norm_is_safe(last));
-    EXPECT_FALSE(orient::detail::squared_norm_is_safe(std::nextafter(first, T(0))));
-    EXPECT_FALSE(orient::detail::squared_norm_is_safe(std::nextafter(last, L::infinity())));
 }
 
 } // namespace

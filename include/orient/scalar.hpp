@@ -9,10 +9,8 @@
 // (cpp_bin_float_quad is already et_off).
 #pragma once
 
-#include <bit>
 #include <cmath>
 #include <concepts>
-#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -154,23 +152,12 @@ inline bool squares_are_safe(const T& m) {
 
 /// True when n2, the directly summed squares of a vector of at most four components, lies in
 /// [4·lo², hi²]: then its largest component m (m² ≤ n2 ≤ 4m²) is in [lo, hi], so n2 is accurate
-/// and its square root is the norm. False for NaN and ±∞ (overflowed squares), and for negative
-/// numbers and −0. This is the check the norms make, after the squares they need anyway.
-/// float and double test it with one unsigned comparison of bit patterns: for non-negative
-/// numbers the patterns are ordered as the values, and every negative number, −0 and NaN maps
-/// outside [pattern(4·lo²), pattern(hi²)] (sign bit, or exponent all ones), so the result is that
-/// of the two comparisons, with one compare and branch instead of two.
+/// and its square root is the norm. False for NaN and ±∞ (overflowed squares). This is the check
+/// the norms make, after the squares they need anyway.
 template<Scalar T>
 inline bool squared_norm_is_safe(const T& n2) {
     const T lo = SafeSquares<T>::lo(), hi = SafeSquares<T>::hi();
-    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-        using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
-        const Bits first = std::bit_cast<Bits>(T(4) * (lo * lo)),
-                   last = std::bit_cast<Bits>(hi * hi);
-        return Bits(std::bit_cast<Bits>(n2) - first) <= Bits(last - first);
-    } else {
-        return n2 >= T(4) * (lo * lo) && n2 <= hi * hi;
-    }
+    return n2 >= T(4) * (lo * lo) && n2 <= hi * hi;
 }
 
 } // namespace detail

@@ -4,8 +4,8 @@
 
 namespace orient::bench {
 void register_quaternion_float() {
-    // 2048 elements (float: 96 KB of quaternion arrays, in L2): the batch kernels' compute limit.
-    for (const std::size_t n : {std::size_t(2048), std::size_t(65536), std::size_t(4000000)}) {
+    // 256 elements (float: at most 13 KB of arrays, in L1): the batch kernels' compute limit.
+    for (const std::size_t n : {std::size_t(256), std::size_t(65536), std::size_t(4000000)}) {
         quaternion_ops<float>(n);
     }
 }

@@ -6,9 +6,10 @@ Benchmarks are named <op>/<library>/<scalar>/<N>. For every name the fastest rep
   1. scalar ops: orient's loop vs Eigen's and glm's, ns per element and ratios (< 1: orient faster);
   2. batch kernels: the faster of orient_batch and orient_soa, ns and cycles per element (clock
      from the dependent-add chain clock_add_chain/cpu/int64/100000); for float also the cycles
-     per element at N = 2048 (arrays in L1/L2: the compute limit, which N = 65536 (3 MB of
-     arrays, beyond a 1 MB L2) mixes with L3 bandwidth; the kernels are branch-free, so the
-     small N does not flatter them as it does branchy scalar code), the compute-limit goal,
+     per element at N = 256 (every kernel's arrays fit the 32 KB L1 data cache: the compute
+     limit, which N = 65536 (3 MB of arrays, beyond a 1 MB L2) mixes with L3 bandwidth and
+     N = 2048 with L2's; the kernels are branch-free, so the small N does not flatter them as it
+     does branchy scalar code; the call's fixed cost, some tens of cycles, is included), the compute-limit goal,
      speed-up over orient's scalar loop and of two threads over one, and at N = 4,000,000 the
      fraction of the measured STREAM bandwidth (the larger of copy and triad, same scalar);
   3. the reference measurements (clock, STREAM).
@@ -19,6 +20,9 @@ import sys
 from collections import defaultdict
 
 # Compute limits per element, float, AVX2, in cycles (issue 5); the goal is within 1.5x of them.
+# Array length of the compute-limit measurement (float batch kernels, arrays in L1).
+SMALL_N = 256
+
 CYCLE_GOALS = {
     "quat_product": 1.0,
     "rotate_vec3": 1.1,
@@ -95,7 +99,7 @@ def main(path):
     print("|---|---|---|---|---|---|---|---|---|")
     for op, scalar, n in ops:
         o, e, g = ns(op, "orient", scalar, n), ns(op, "eigen", scalar, n), ns(op, "glm", scalar, n)
-        if o is None or n == 2048:
+        if o is None or n == SMALL_N:
             continue
         peers = [x for x in (e, g) if x is not None]
         ok = "–" if not peers else ("yes" if o <= min(peers) else "no")
@@ -104,11 +108,11 @@ def main(path):
     print()
     print("Batch kernels (orient/batch.hpp; best of array-of-structures and structure-of-arrays)")
     print()
-    print("| op | scalar | N | layout | ns/elem | cycles/elem | cycles/elem at N = 2048 |"
+    print("| op | scalar | N | layout | ns/elem | cycles/elem | cycles/elem at N = 256 |"
           " goal (cycles, float) | × scalar loop | 2 threads × 1 | % of STREAM |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for op, scalar, n in ops:
-        if n == 2048:
+        if n == SMALL_N:
             continue
         cands = [(ns(op, lib, scalar, n), lib) for lib in ("orient_batch", "orient_soa")
                  if ns(op, lib, scalar, n) is not None]
@@ -119,8 +123,8 @@ def main(path):
         mt = ns(op, "orient_soa_mt2", scalar, n)
         soa = ns(op, "orient_soa", scalar, n)
         cycles = b * ghz if ghz else None
-        small = [ns(op, l, scalar, 2048) for l in ("orient_batch", "orient_soa")
-                 if ns(op, l, scalar, 2048) is not None]
+        small = [ns(op, l, scalar, SMALL_N) for l in ("orient_batch", "orient_soa")
+                 if ns(op, l, scalar, SMALL_N) is not None]
         c_small = min(small) * ghz if (small and ghz) else None
         goal = CYCLE_GOALS.get(op)
         goal_txt = "–"

@@ -403,7 +403,11 @@ TEST(BatchParallel, AForkedChildRunsParallelCallsAndExits) {
     if (child == 0) {
         const bool ok = fill_and_check(batch::parallel(4, 64), 64 * 40, 2) &&
                         fill_and_check(batch::parallel(2, 64), 64 * 2, 3);
-        std::exit(ok ? 0 : 1); // runs the static destructors, the pool's among them
+        // std::exit runs the static destructors, the pool's among them. Under AddressSanitizer
+        // the child skips them with _exit: LeakSanitizer's exit-time check stops the threads it
+        // knows of, which are the parent's, and hung there (clean-clone CI, 60 s).
+        if constexpr (orient::test::sanitized) _exit(ok ? 0 : 1);
+        std::exit(ok ? 0 : 1);
     }
     int status = 0;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);

@@ -102,7 +102,7 @@ std::vector<std::pair<T, T>> atan2_inputs(int count) {
 
 TYPED_TEST(Atan2, WithinItsBoundOfTheTrueValue) {
     using T = TypeParam;
-    const auto inputs = atan2_inputs<T>(orient::test::sweep_count(200000));
+    const auto inputs = atan2_inputs<T>(orient::test::sweep_count(200000, 64));
     double worst = 0, worst_std = 0;
     for (const auto& [y, x] : inputs) {
         using boost::multiprecision::atan2;
@@ -122,7 +122,7 @@ TYPED_TEST(Atan2, WithinItsBoundOfTheTrueValue) {
 // width): within 0.6 ulp for results above 2^−100 (1.5 ulp below), and the same special
 // values as std::atan2.
 TEST(Atan2CompensatedFloat, WithinItsBoundAndSpecialValues) {
-    const auto inputs = atan2_inputs<float>(orient::test::sweep_count(200000));
+    const auto inputs = atan2_inputs<float>(orient::test::sweep_count(200000, 64));
     double worst = 0;
     for (const auto& [y, x] : inputs) {
         using boost::multiprecision::atan2;

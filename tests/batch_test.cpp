@@ -556,7 +556,11 @@ TYPED_TEST(BatchTest, EulerBothWaysMatchScalarInEverySequence) {
     QuatArrays<T> sq(q);
     std::vector<T> e0(q.size()), e1(q.size()), e2(q.size());
     double worst_ulps = 0, worst_eps = 0;
+    int sequence_index = 0;
     for (const EulerSequence& s : orient::seq::all) {
+        // The Boost type under the sanitizers (about 1 ms per element): every fourth sequence.
+        if (!std::is_floating_point_v<T> && orient::test::sanitized && sequence_index++ % 4 != 0)
+            continue;
         std::vector<std::array<T, 3>> angles(q.size());
         std::unique_ptr<bool[]> locked(new bool[q.size()]), slocked(new bool[q.size()]);
         batch::to_euler<T>(q, s, std::span(angles), std::span(locked.get(), q.size()));

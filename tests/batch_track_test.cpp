@@ -74,7 +74,8 @@ TYPED_TEST_SUITE(BatchTrack, orient::test::Scalars);
 
 TYPED_TEST(BatchTrack, EqualsTheTrackElementByElementInEveryMode) {
     using T = TypeParam;
-    const std::size_t n = std::is_floating_point_v<T> ? 3000 : 120;
+    const std::size_t n =
+        std::size_t(orient::test::sweep_count(std::is_floating_point_v<T> ? 3000 : 120));
     for (const TrackInterpolation mode :
          {TrackInterpolation::step, TrackInterpolation::linear, TrackInterpolation::squad,
           TrackInterpolation::cubic_spline})

@@ -88,10 +88,11 @@ TYPED_TEST(CurveLength, InverseRoundTrips) {
     for (const bool closed : {false, true}) {
         const CatmullRomCurve<T> c(random_points<T>(gen, 5), {.closed = closed});
         const T L = c.length();
-        for (int i = 0; i <= 40; ++i) {
-            const T s = i == 40 ? L : L * T(i) / T(40);
+        const int steps = orient::test::sweep_count(40, 4); // 10 under the sanitizers
+        for (int i = 0; i <= steps; ++i) {
+            const T s = i == steps ? L : L * T(i) / T(steps);
             const T u = c.parameter_at_distance(s);
-            if (closed && i == 40) {
+            if (closed && i == steps) {
                 EXPECT_EQ(u, T(0)); // s = L wraps to the start
                 continue;
             }

@@ -65,7 +65,8 @@ TYPED_TEST(Curve, MatchesBarryGoldmanAndYukselInFiftyDigits) {
     using T = TypeParam;
     std::mt19937_64 gen(2);
     double worst = 0;
-    for (int trial = 0; trial < 40; ++trial) {
+    // Under the sanitizers the first 10 trials: still every α, both tensions, open and closed.
+    for (int trial = 0; trial < orient::test::sweep_count(40, 4); ++trial) {
         const double alpha = std::array{0.0, 0.5, 1.0, 0.25, 0.8}[trial % 5];
         const double tension = trial % 2 ? 0.0 : 0.4;
         const bool closed = trial % 3 == 0;

@@ -71,7 +71,7 @@ TYPED_TEST(EulerConvertTest, RoundTripReturnsTheSameAnglesAwayFromLock) {
     using T = TypeParam;
     orient::test::RandomQuats rng(24);
     for (const EulerSequence& s : seq::all) {
-        for (int n = 0; n < 200; ++n) {
+        for (int n = 0; n < orient::test::sweep_count(200); ++n) {
             const double lo = s.is_tait_bryan() ? -1.4 : 0.15, hi = s.is_tait_bryan() ? 1.4 : 3.0;
             const T a(rng.uniform(-3.1, 3.1)), b(rng.uniform(lo, hi)), c(rng.uniform(-3.1, 3.1));
             const EulerResult<T> r = to_euler(to_quat(EulerAngles<T>(s, a, b, c)), s);
@@ -90,7 +90,7 @@ TYPED_TEST(EulerConvertTest, RoundTripReturnsTheSameAnglesAwayFromLock) {
 TYPED_TEST(EulerConvertTest, BackwardErrorWithinFourEpsForRandomRotations) {
     using T = TypeParam;
     orient::test::RandomQuats rng(5);
-    const int count = std::is_floating_point_v<T> ? 300 : 20;
+    const int count = orient::test::sweep_count(std::is_floating_point_v<T> ? 300 : 20);
     for (const EulerSequence& s : seq::all) {
         for (int n = 0; n < count; ++n) {
             const Quat<T> q = rng.next<T>();

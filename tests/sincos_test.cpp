@@ -96,7 +96,7 @@ std::vector<T> sincos_inputs(int count) {
 
 TYPED_TEST(SinCos, WithinItsBoundOfTheTrueValues) {
     using T = TypeParam;
-    const auto inputs = sincos_inputs<T>(orient::test::sweep_count(120000));
+    const auto inputs = sincos_inputs<T>(orient::test::sweep_count(120000, 32));
     double worst_sin = 0, worst_cos = 0, worst_std = 0;
     for (const T x : inputs) {
         ASSERT_TRUE(orient::detail::sincos_reduces(x)) << x;

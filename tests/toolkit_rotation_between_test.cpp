@@ -67,7 +67,7 @@ TYPED_TEST_SUITE(RotationBetween, orient::test::Scalars);
 TYPED_TEST(RotationBetween, RandomPairsMatchTheFiftyDigitReference) {
     using T = TypeParam;
     std::mt19937_64 gen(20240611);
-    const int n = std::is_same_v<T, test::quad> ? 200 : 2000;
+    const int n = test::sweep_count(std::is_same_v<T, test::quad> ? 200 : 2000);
     double worst_map = 0, worst_angle = 0, worst_axis = 0, worst_q = 0;
     for (int i = 0; i < n; ++i) {
         const Vec3<T> from = test::random_vector<T>(gen), to = test::random_vector<T>(gen);

@@ -216,21 +216,28 @@ TYPED_TEST(TrackSampling, PrecomputedIntervalsAreThePerSampleFormulas) {
 TYPED_TEST(TrackSampling, CursorGivesTheSameSamplesInAnyOrder) {
     using T = TypeParam;
     std::mt19937_64 gen(904);
-    for (const std::size_t n : {std::size_t(1), std::size_t(2), std::size_t(5), std::size_t(40)}) {
+    // The Boost type under the sanitizers: 12 keys, not 40 (its spline solve dominates there).
+    const std::size_t many = test::sanitized && std::is_same_v<T, test::quad> ? 12 : 40;
+    for (const std::size_t n : {std::size_t(1), std::size_t(2), std::size_t(5), many}) {
         const std::vector<T> t = test::random_uneven_times<T>(gen, n, 0.05, 2.0, 1.0);
         const std::vector<Quat<T>> k = test::random_walk_keys<T>(gen, n, 1.5, true);
-        std::vector<T> queries = track_queries<T>(gen, t, std::is_same_v<T, test::quad> ? 30 : 150);
-        for (const bool sorted : {false, true}) {
-            if (sorted) std::sort(queries.begin(), queries.end());
-            for (const TrackInterpolation mode :
-                 {TrackInterpolation::step, TrackInterpolation::linear, TrackInterpolation::squad,
-                  TrackInterpolation::cubic_spline})
-                for (const OutOfRange range : {OutOfRange::clamp, OutOfRange::extend}) {
-                    TrackOptions<T> options;
-                    options.out_of_range = range;
-                    const RotationTrack<T> track(t, k, mode, options);
+        const std::vector<T> shuffled = track_queries<T>(
+            gen, t, test::sweep_count(std::is_same_v<T, test::quad> ? 30 : 150, 4));
+        const std::vector<T> sorted = [&] {
+            std::vector<T> v = shuffled;
+            std::sort(v.begin(), v.end());
+            return v;
+        }();
+        for (const TrackInterpolation mode :
+             {TrackInterpolation::step, TrackInterpolation::linear, TrackInterpolation::squad,
+              TrackInterpolation::cubic_spline})
+            for (const OutOfRange range : {OutOfRange::clamp, OutOfRange::extend}) {
+                TrackOptions<T> options;
+                options.out_of_range = range;
+                const RotationTrack<T> track(t, k, mode, options); // built once for both orders
+                for (const std::vector<T>* queries : {&shuffled, &sorted}) {
                     TrackCursor a, b{1000};
-                    for (const T& time : queries) {
+                    for (const T& time : *queries) {
                         const TrackSample<T> want = track.evaluate(time);
                         const TrackSample<T> got = track.evaluate(time, a);
                         ASSERT_EQ(got.rotation, want.rotation) << "t = " << time;
@@ -239,7 +246,7 @@ TYPED_TEST(TrackSampling, CursorGivesTheSameSamplesInAnyOrder) {
                         ASSERT_EQ(track.rotation_at(time, b), track.rotation_at(time));
                     }
                 }
-        }
+            }
         // Bad input through a cursor: the same refusal as without one.
         const RotationTrack<T> track(t, k, TrackInterpolation::linear);
         TrackCursor c;

@@ -30,9 +30,12 @@ inline constexpr bool sanitized = false;
 inline constexpr bool sanitized = false;
 #endif
 
-/// n in the optimised build; n/8 (at least 1) under the sanitizers.
-constexpr int sweep_count(int n) {
-    return sanitized ? (n / 8 > 0 ? n / 8 : 1) : n;
+/// n in the optimised build; n/divisor (at least 1) under the sanitizers. Sweeps that pay for a
+/// 50-digit reference per case (about a millisecond each under the sanitizers) pass a larger
+/// divisor: there the sanitizers check memory and undefined behaviour, and the optimised build
+/// measures the accuracy over the full sweep.
+constexpr int sweep_count(int n, int divisor = 8) {
+    return sanitized ? (n / divisor > 0 ? n / divisor : 1) : n;
 }
 
 /// The four scalars every generic test runs on.

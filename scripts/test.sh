@@ -25,7 +25,10 @@ run() { # name, then cmake options
 }
 
 if [[ $which == all || $which == release ]]; then
-    run release-gcc -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++
+    # The test programs at -O2 (the release build is CI's longest stage), and the
+    # codegen-sensitive ones also at Release's -O3 with -march=native (tests/CMakeLists.txt).
+    run release-gcc -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ \
+        -DORIENT_TEST_OPTIMIZATION=-O2 -DORIENT_TEST_NATIVE=ON
 fi
 if [[ $which == all || $which == sanitize ]]; then
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \

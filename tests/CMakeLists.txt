@@ -20,15 +20,51 @@ target_precompile_headers(orient_test_pch PRIVATE <gtest/gtest.h>
     <boost/multiprecision/cpp_bin_float.hpp> <Eigen/Geometry> <glm/glm.hpp>
     <glm/gtc/quaternion.hpp> <random> <vector> <string> <sstream>)
 
+# An optimisation flag for the test programs, after the build type's: CI's release stage passes
+# -O2, which builds them about 20 % faster than Release's -O3. The programs users build (CLI,
+# demo, benchmarks) keep the build type's flags, and so do the -march=native copies below
+# (ORIENT_TEST_NATIVE): there the batch kernels are tested as -O3's vectoriser transforms them.
+set(ORIENT_TEST_OPTIMIZATION "" CACHE STRING
+    "Optimisation flag for the test programs (e.g. -O2); empty: the build type's")
+function(orient_test_optimization target)
+    if(ORIENT_TEST_OPTIMIZATION)
+        target_compile_options(${target} PRIVATE ${ORIENT_TEST_OPTIMIZATION})
+    endif()
+endfunction()
+orient_test_optimization(orient_test_pch)
+
 include(GoogleTest)
 file(GLOB ORIENT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS ORIENT_TEST_SOURCES)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE orient_test_support)
+    orient_test_optimization(${name})
     target_precompile_headers(${name} REUSE_FROM orient_test_pch)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The tests of the code whose rounding the target's instructions can change (the batch kernels,
+# the scalar speed paths, sin/cos and atan2), built a second time with -march=native as
+# <name>_native (test names end in " (native)"): wider vectors and FMA contraction, which the
+# default x86-64 (SSE2) build does not have and users who build with -march do. CI's release
+# stage turns it on.
+option(ORIENT_TEST_NATIVE "Also build the codegen-sensitive tests with -march=native" OFF)
+if(ORIENT_TEST_NATIVE)
+    include(CheckCXXCompilerFlag)
+    check_cxx_compiler_flag(-march=native ORIENT_COMPILER_HAS_MARCH_NATIVE)
+    if(NOT ORIENT_COMPILER_HAS_MARCH_NATIVE)
+        message(FATAL_ERROR "ORIENT_TEST_NATIVE: ${CMAKE_CXX_COMPILER} does not accept -march=native")
+    endif()
+    foreach(name batch_test batch_angles_test batch_track_test convert_speed_paths_test
+            sincos_test atan2_test)
+        add_executable(${name}_native ${name}.cpp)
+        target_link_libraries(${name}_native PRIVATE orient_test_support)
+        target_compile_options(${name}_native PRIVATE -march=native)
+        gtest_discover_tests(${name}_native TEST_SUFFIX " (native)" DISCOVERY_TIMEOUT 120
+            PROPERTIES TIMEOUT 600)
+    endforeach()
+endif()
 
 # The package works from another project: installed (find_package) and as a subdirectory.
 add_test(NAME install_find_package

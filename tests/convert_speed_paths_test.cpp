@@ -13,6 +13,7 @@
 
 #include <orient/detail/atan2.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -152,11 +153,33 @@ orient::AxisAngle<T> axis_angle_from_canonical(const Quat<T>& q) {
     return orient::AxisAngle<T>{axis, T(2) * orient::detail::atan2_rounded(s, c.w)};
 }
 
+/// True where the compiler may fuse a·b + c into one FMA (-march with FMA: GCC's default
+/// -ffp-contract=fast, clang's =on). It fuses where it chooses, call site by call site after
+/// inlining, so two algebraically identical paths need not round alike there.
+#if defined(__FP_FAST_FMA) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+constexpr bool fp_contraction = true;
+#else
+constexpr bool fp_contraction = false;
+#endif
+
+/// a and b the same bits, or, in builds that contract a·b + c (fp_contraction), within 4 ulp of
+/// the larger: there the compiler fuses the two paths' terms differently (measured with
+/// -march=native: up to 2 ulp in the axis).
+template<class T>
+bool same_bits_unless_contracted(T a, T b) {
+    if (!fp_contraction || std::isnan(a) || std::isnan(b)) return same_bits(a, b);
+    using std::abs;
+    const T m = std::max(abs(a), abs(b));
+    return abs(a - b) <= T(4) * (std::nextafter(m, std::numeric_limits<T>::infinity()) - m);
+}
+
 template<class T>
 void expect_same_axis_angle(const orient::AxisAngle<T>& a, const orient::AxisAngle<T>& b,
                             const Quat<T>& q) {
-    EXPECT_TRUE(same_bits(a.angle, b.angle) && same_bits(a.axis.x, b.axis.x) &&
-                same_bits(a.axis.y, b.axis.y) && same_bits(a.axis.z, b.axis.z))
+    EXPECT_TRUE(same_bits_unless_contracted(a.angle, b.angle) &&
+                same_bits_unless_contracted(a.axis.x, b.axis.x) &&
+                same_bits_unless_contracted(a.axis.y, b.axis.y) &&
+                same_bits_unless_contracted(a.axis.z, b.axis.z))
         << q << ": " << a.axis << ' ' << a.angle << " vs " << b.axis << ' ' << b.angle;
 }
 

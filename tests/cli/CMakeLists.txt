@@ -50,3 +50,8 @@ add_executable(fuzz_regressions_cli_test fuzz_regressions_cli_test.cpp
 target_link_libraries(fuzz_regressions_cli_test PRIVATE orient_test_support)
 target_include_directories(fuzz_regressions_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 gtest_discover_tests(fuzz_regressions_cli_test DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+
+foreach(name cli_test interpolate_cli_test animate_cli_test presets_cli_test abuse_cli_test
+        fuzz_regressions_cli_test)
+    orient_test_optimization(${name}) # tests/CMakeLists.txt: CI's release stage passes -O2
+endforeach()

@@ -24,7 +24,8 @@
 //   outside sincos's range (|θ| > 2^22) or not finite, |r|², |q|² or |v|² outside the range of
 //   safe squares (orient::detail::squared_norm_is_safe: huge, tiny or non-finite input; v = 0 is
 //   the kernels'), and results or inputs with w = 0 exactly (canonical()'s tie-break).
-// - other scalar types: the scalar conversions element by element, equal to them bit for bit.
+// - other scalar types, and every type on baseline x86-64 (SSE2: orient/batch/vector_target.hpp):
+//   the scalar conversions element by element, equal to them bit for bit.
 #pragma once
 
 #include "../convert/axis_angle.hpp"
@@ -34,6 +35,7 @@
 #include "loop.hpp"
 #include "select.hpp"
 #include "soa.hpp"
+#include "vector_target.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,9 +60,12 @@ inline void convert_each(std::string_view call, std::span<const In> in, std::spa
         detail::costly_elements_per_thread);
 }
 
-/// The scalar types the angle kernels (here and the Euler to_quat) vectorise.
+/// The scalar types the angle kernels (here and the Euler to_quat) vectorise: float and double,
+/// where the target's vector instructions carry them (orient/batch/vector_target.hpp; not on
+/// baseline x86-64, where the scalar conversions run element by element).
 template<class T>
-inline constexpr bool angles_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
+inline constexpr bool angles_vectorised =
+    (std::is_same_v<T, float> || std::is_same_v<T, double>)&&target_vectorises_angle_kernels;
 
 /// Block size of the angle kernels: the elements are copied into component arrays of this many
 /// elements, converted, and copied out (array-of-structures input and output, and in-place

@@ -24,8 +24,9 @@
 //   within a few ulps (tests/batch_angles_test.cpp measures it). Angles whose half lies outside
 //   sincos's range (|angle| > 2^22) or is not finite, and results with w = 0 exactly (the tie-break
 //   of canonical()), are recomputed by the scalar to_quat after the vector loop.
-// - to_euler and to_quat, other scalar types: the scalar functions element by element, equal to
-//   them bit for bit.
+// - to_euler and to_quat, other scalar types, and every type on baseline x86-64 (SSE2:
+//   orient/batch/vector_target.hpp): the scalar functions element by element, equal to them bit
+//   for bit.
 // Three-axis sequences only (invalid_input for one- and two-axis ones: use the scalar to_euler,
 // whose result is a projection). Every array of a call has the same length (invalid_input
 // otherwise).
@@ -270,8 +271,9 @@ inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std
 /// arrays of this many elements (in the layout's roles), converted, and copied out.
 inline constexpr std::size_t euler_block = 256;
 
+/// The scalar types the to_euler kernel vectorises: as angles_vectorised (axis_angle.hpp).
 template<class T>
-inline constexpr bool euler_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
+inline constexpr bool euler_vectorised = angles_vectorised<T>;
 
 /// A three-axis sequence decoded for to_quat, as orient::detail::axis_rotation_product and
 /// three_axis_quat compose it: the factors u0 ⊗ u1 ⊗ u2 about axes b0, b1, b2 with angles the

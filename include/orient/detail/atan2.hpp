@@ -28,6 +28,7 @@
 
 #include "../batch/always_inline.hpp"
 #include "../batch/select.hpp"
+#include "../batch/vector_target.hpp"
 #include "../scalar.hpp"
 
 #include <bit>
@@ -52,19 +53,16 @@ ORIENT_BATCH_ALWAYS_INLINE T clear_low_bits(T x, int bits) {
 /// c ? a : b for the atan2 below, in the form that suits its caller: in a loop the compiler is to
 /// vectorise (Vector = true), batch::detail::select (bit masks; GCC vectorises them with SSE4.1
 /// and up, but on baseline x86-64 a double comparison's 64-bit mask keeps it from vectorising, and
-/// there the plain conditional is used); in scalar code (Vector = false) the plain conditional,
-/// which the compiler turns into the cheapest scalar code (bit masks through integer registers
-/// cost about twice as much there). The same value either way.
+/// there the plain conditional is used: orient/batch/vector_target.hpp); in scalar code
+/// (Vector = false) the plain conditional, which the compiler turns into the cheapest scalar code
+/// (bit masks through integer registers cost about twice as much there). The same value either
+/// way.
 template<bool Vector, class T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_pick(bool c, T a, T b) {
-#if (defined(__x86_64__) || defined(_M_X64)) && !defined(__SSE4_1__) && !defined(__AVX__)
-    return c ? a : b;
-#else
-    if constexpr (Vector)
+    if constexpr (Vector && batch::detail::target_vectorises_angle_kernels)
         return batch::detail::select(c, a, b);
     else
         return c ? a : b;
-#endif
 }
 
 /// ±1 with the sign bit of x, and a (≥ 0) with the sign bit of x: bit operations only, as

@@ -1,0 +1,23 @@
+// orient/batch/vector_target.hpp: whether the compilation target's vector instructions carry the
+// batch angle kernels (axis-angle, rotation-vector and Euler conversions).
+//
+// Those kernels are branch-free: every choice is a bit-mask select on 64-bit lanes (double, and
+// float evaluated in double), which needs a 64-bit vector comparison. Baseline x86-64 (SSE2, no
+// -march) has none, so GCC keeps the kernels' loops scalar there, and a scalar loop that computes
+// both sides of every choice is slower than the scalar conversions (measured, 8192 elements,
+// float / double: batch to_euler 124 / 128 ns per element against the scalar loop's 47 / 73).
+// There the batch conversions call the scalar ones element by element instead: the same results
+// as the scalar conversions, bit for bit, at their speed. With SSE4.1 (-march=x86-64-v2) and up,
+// and on other architectures, the kernels run (2-13× the scalar loop with AVX2 and AVX-512).
+#pragma once
+
+namespace orient::batch::detail {
+
+#if (defined(__x86_64__) || defined(_M_X64) || defined(__i386__)) && !defined(__SSE4_1__) &&       \
+    !defined(__AVX__)
+inline constexpr bool target_vectorises_angle_kernels = false;
+#else
+inline constexpr bool target_vectorises_angle_kernels = true;
+#endif
+
+} // namespace orient::batch::detail

@@ -19,7 +19,7 @@ run() { # name, then cmake options
     local name=$1
     shift
     echo "=== $name"
-    cmake -S . -B "build/$name" -G Ninja -DORIENT_WERROR=ON -DORIENT_BUILD_BENCH=ON "$@" >/dev/null
+    cmake -S . -B "build/$name" -G Ninja -DORIENT_WERROR=ON "$@" >/dev/null
     cmake --build "build/$name" -j "$jobs"
     ctest --test-dir "build/$name" -j "$jobs" --output-on-failure
 }
@@ -28,10 +28,16 @@ if [[ $which == all || $which == release ]]; then
     # The test programs at -O2 (the release build is CI's longest stage), and the
     # codegen-sensitive ones also at Release's -O3 with -march=native (tests/CMakeLists.txt).
     run release-gcc -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ \
-        -DORIENT_TEST_OPTIMIZATION=-O2 -DORIENT_TEST_NATIVE=ON
+        -DORIENT_TEST_OPTIMIZATION=-O2 -DORIENT_TEST_NATIVE=ON -DORIENT_BUILD_BENCH=ON
 fi
 if [[ $which == all || $which == sanitize ]]; then
+    # Without the benchmark programs (the release stage builds them and runs speed_smoke). On
+    # x86-64 for x86-64-v2 (SSE4.1), where the batch angle kernels are used (on baseline SSE2 the
+    # batch conversions call the scalar ones: orient/batch/vector_target.hpp), so that they run
+    # under the sanitizers too.
+    march=()
+    [[ $(uname -m) == x86_64 ]] && march=(-DCMAKE_CXX_FLAGS=-march=x86-64-v2)
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
         run debug-clang-asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
-        -DORIENT_SANITIZE=address,undefined -DORIENT_BUILD_FUZZ=ON
+        -DORIENT_SANITIZE=address,undefined -DORIENT_BUILD_FUZZ=ON "${march[@]}"
 fi

@@ -26,6 +26,13 @@ target_compile_features(orient INTERFACE cxx_std_20)
 add_library(orient_project_flags INTERFACE)
 target_compile_options(orient_project_flags INTERFACE -Wall -Wextra -Wpedantic
     $<$<BOOL:${ORIENT_WERROR}>:-Werror>)
+# No floating-point contraction (ISO C++'s rule; GCC's GNU modes fuse a*b + c into an FMA where
+# the target has one, e.g. with -march=native): orient's exact results (key hits, the same bits
+# along two paths, continuity at keys in float) assume each operation rounds on its own; README
+# "Floating-point contraction". A program that sets the target property ORIENT_FP_CONTRACTION
+# to ON keeps the compiler's default (tests/CMakeLists.txt: the -march=native test copies).
+target_compile_options(orient_project_flags INTERFACE
+    "$<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<NOT:$<BOOL:$<TARGET_PROPERTY:ORIENT_FP_CONTRACTION>>>>:-ffp-contract=off>")
 if(ORIENT_SANITIZE)
     target_compile_options(orient_project_flags INTERFACE -fsanitize=${ORIENT_SANITIZE}
         -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -46,9 +46,9 @@ endforeach()
 
 # The tests of the code whose rounding the target's instructions can change (the batch kernels,
 # the scalar speed paths, sin/cos and atan2), built a second time with -march=native as
-# <name>_native (test names end in " (native)"): wider vectors and FMA contraction, which the
-# default x86-64 (SSE2) build does not have and users who build with -march do. CI's release
-# stage turns it on.
+# <name>_native (test names end in " (native)"): wider vectors and FMA contraction (GCC's default
+# there; orient's other programs are built with -ffp-contract=off), which the default x86-64
+# (SSE2) build does not have and users who build with -march do. CI's release stage turns it on.
 option(ORIENT_TEST_NATIVE "Also build the codegen-sensitive tests with -march=native" OFF)
 if(ORIENT_TEST_NATIVE)
     include(CheckCXXCompilerFlag)
@@ -61,6 +61,9 @@ if(ORIENT_TEST_NATIVE)
         add_executable(${name}_native ${name}.cpp)
         target_link_libraries(${name}_native PRIVATE orient_test_support)
         target_compile_options(${name}_native PRIVATE -march=native)
+        # With the compiler's default contraction (GCC: fused wherever it chooses): the kernels
+        # must stay within their bounds as users who build with -march get them.
+        set_target_properties(${name}_native PROPERTIES ORIENT_FP_CONTRACTION ON)
         gtest_discover_tests(${name}_native TEST_SUFFIX " (native)" DISCOVERY_TIMEOUT 120
             PROPERTIES TIMEOUT 600)
     endforeach()

@@ -3,6 +3,7 @@
 // quadrant, ratios from 1e-30 to 1e30, subnormal and huge arguments, and the hard points of the
 // method: ratios at and around its fixed points and switching points, y = ±x), against
 // std::atan2 at the special values, and its symmetries.
+#include "support/bits.hpp"
 #include "support/orient_test.hpp"
 
 #include <orient/detail/atan2.hpp>
@@ -16,15 +17,7 @@ namespace {
 
 using orient::test::Ref;
 
-/// The distance from x to the exact value r in units of the last place of T at r.
-template<class T>
-double ulps_from(T x, const Ref& r) {
-    using std::abs;
-    const T rt = static_cast<T>(r);
-    const T up = std::nextafter(std::abs(rt), std::numeric_limits<T>::infinity());
-    const Ref ulp = Ref(up) - Ref(std::abs(rt));
-    return static_cast<double>(abs(Ref(x) - r) / ulp);
-}
+using orient::test::ulps_from;
 
 /// A value with a random sign, a random binary exponent in [lo, hi] and random significand bits.
 template<class T>

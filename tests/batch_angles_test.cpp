@@ -9,6 +9,7 @@
 // must come out bit for bit as it gives them); lengths that are not a multiple of the vector
 // width or of the block; in place; several threads; long double bit for bit. The Euler results
 // are also checked as rotations against a 50-digit evaluation of the same angles.
+#include "support/bits.hpp"
 #include "support/orient_test.hpp"
 
 #include <orient/batch.hpp>
@@ -27,22 +28,7 @@ using orient::RotationVector;
 using orient::Vec3;
 namespace batch = orient::batch;
 
-template<class T>
-bool same_bits(const T& a, const T& b) {
-    if (a != a && b != b) return true; // both NaN
-    if constexpr (std::is_floating_point_v<T>)
-        return a == b && std::signbit(a) == std::signbit(b);
-    else
-        return a == b;
-}
-template<class T>
-bool same_bits(const Quat<T>& a, const Quat<T>& b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z) && same_bits(a.w, b.w);
-}
-template<class T>
-bool same_bits(const Vec3<T>& a, const Vec3<T>& b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
+using orient::test::same_bits;
 
 /// The bound of a vectorised element against the scalar one, in ε of T (relative to the
 /// quantity's scale): each sin, cos or atan2 within an ulp of either side's, a few roundings.

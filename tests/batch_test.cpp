@@ -4,6 +4,7 @@
 // NaN quaternions. Bit-for-bit equality where the kernel uses the scalar formula, a stated bound
 // in ε where it does not; structure of arrays against array of structures; several threads
 // against one; and a few hand-worked values.
+#include "support/bits.hpp"
 #include "support/orient_test.hpp"
 
 #include <orient/batch.hpp>
@@ -27,24 +28,13 @@ namespace batch = orient::batch;
 // Without FMA contraction (the tests are built without -march), a kernel that evaluates the
 // scalar function's expression gives the same bits, and so do several threads. With FMA available
 // (-march=native) the compiler may contract the two differently, so "exact" becomes a few ulps.
-#if defined(__FMA__) || defined(__aarch64__)
-constexpr bool contraction_possible = true;
-#else
-constexpr bool contraction_possible = false;
-#endif
+constexpr bool contraction_possible = orient::test::fp_contraction_possible;
 
 /// Whether batch::to_euler has its vectorised kernel for T.
 template<class T>
 constexpr bool detail_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
 
-template<class T>
-bool same_bits(const T& a, const T& b) {
-    if (a != a && b != b) return true; // both NaN
-    if constexpr (std::is_floating_point_v<T>)
-        return a == b && std::signbit(a) == std::signbit(b);
-    else
-        return a == b;
-}
+using orient::test::same_bits;
 
 template<class T>
 T ulps_apart(const T& a, const T& b, const T& scale) {

@@ -9,6 +9,7 @@
 //   factor) against the canonical-quaternion form it replaces, and q against −q.
 // Accuracy against 50-digit references is tested elsewhere (atan2_test.cpp, convert_test.cpp);
 // here only the equality of the two forms.
+#include "support/bits.hpp"
 #include "support/orient_test.hpp"
 
 #include <orient/detail/atan2.hpp>
@@ -26,13 +27,7 @@ namespace {
 using orient::Quat;
 using orient::Vec3;
 using orient::detail::BitsOf;
-
-/// a and b the same bits, or both NaN (a NaN's sign and payload are not specified).
-template<class T>
-bool same_bits(T a, T b) {
-    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-    return std::bit_cast<BitsOf<T>>(a) == std::bit_cast<BitsOf<T>>(b);
-}
+using orient::test::same_bits;
 
 /// Argument pairs (y, x) for the atan2 forms of T.
 template<class T>
@@ -153,21 +148,13 @@ orient::AxisAngle<T> axis_angle_from_canonical(const Quat<T>& q) {
     return orient::AxisAngle<T>{axis, T(2) * orient::detail::atan2_rounded(s, c.w)};
 }
 
-/// True where the compiler may fuse a·b + c into one FMA (-march with FMA: GCC's default
-/// -ffp-contract=fast, clang's =on). It fuses where it chooses, call site by call site after
-/// inlining, so two algebraically identical paths need not round alike there.
-#if defined(__FP_FAST_FMA) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
-constexpr bool fp_contraction = true;
-#else
-constexpr bool fp_contraction = false;
-#endif
-
-/// a and b the same bits, or, in builds that contract a·b + c (fp_contraction), within 4 ulp of
-/// the larger: there the compiler fuses the two paths' terms differently (measured with
-/// -march=native: up to 2 ulp in the axis).
+/// a and b the same bits, or, where a·b + c may be contracted
+/// (orient::test::fp_contraction_possible), within 4 ulp of the larger: there the compiler fuses
+/// the two paths' terms differently (measured with -march=native: up to 2 ulp in the axis).
 template<class T>
 bool same_bits_unless_contracted(T a, T b) {
-    if (!fp_contraction || std::isnan(a) || std::isnan(b)) return same_bits(a, b);
+    if (!orient::test::fp_contraction_possible || std::isnan(a) || std::isnan(b))
+        return same_bits(a, b);
     using std::abs;
     const T m = std::max(abs(a), abs(b));
     return abs(a - b) <= T(4) * (std::nextafter(m, std::numeric_limits<T>::infinity()) - m);

@@ -4,6 +4,7 @@
 // signs), arguments at and beside the multiples of π/2 up to the bound (the reduction's hard
 // cases, with the closest ones of each type), around the bound itself, ±0 (sin keeps the sign)
 // and which arguments sincos_reduces admits.
+#include "support/bits.hpp"
 #include "support/orient_test.hpp"
 
 #include <orient/detail/sincos.hpp>
@@ -17,15 +18,7 @@ namespace {
 
 using orient::test::Ref;
 
-/// The distance from x to the exact value r in units of the last place of T at r.
-template<class T>
-double ulps_from(T x, const Ref& r) {
-    using std::abs;
-    const T rt = static_cast<T>(r);
-    const T up = std::nextafter(std::abs(rt), std::numeric_limits<T>::infinity());
-    const Ref ulp = Ref(up) - Ref(std::abs(rt));
-    return static_cast<double>(abs(Ref(x) - r) / ulp);
-}
+using orient::test::ulps_from;
 
 /// The measured bound (ulps of the result): float is rounded once from double (within half an
 /// ulp plus the double evaluation's 2^−12 ulp); double is reduced and summed in two parts

@@ -25,14 +25,17 @@ using orient::RotationVector;
 using orient::Vec3;
 namespace batch = orient::batch;
 
-// Without FMA contraction (the tests are built without -march), a kernel that evaluates the
-// scalar function's expression gives the same bits, and so do several threads. With FMA available
-// (-march=native) the compiler may contract the two differently, so "exact" becomes a few ulps.
+// Without FMA contraction (no FMA target, or -ffp-contract=off), a kernel that evaluates the
+// scalar function's expression gives the same bits, and so do several threads. Where the compiler
+// may contract (the "(native)" copy of this test), it may contract the two differently, so
+// "exact" becomes a few ulps.
 constexpr bool contraction_possible = orient::test::fp_contraction_possible;
 
-/// Whether batch::to_euler has its vectorised kernel for T.
+/// Whether the batch angle conversions (Euler both ways, axis-angle, rotation vectors) run their
+/// vectorised kernels for T: the library's own answer (not on baseline x86-64, where they call
+/// the scalar conversions, and then the same bits are expected).
 template<class T>
-constexpr bool detail_vectorised = std::is_same_v<T, float> || std::is_same_v<T, double>;
+constexpr bool detail_vectorised = orient::batch::detail::angles_vectorised<T>;
 
 using orient::test::same_bits;
 

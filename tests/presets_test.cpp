@@ -713,15 +713,15 @@ TYPED_TEST(Presets, RoundTripEveryPairEveryRepresentation) {
     using T = TypeParam;
     const std::vector<Preset> ps = presets_with_orders();
     test::RandomQuats rng(1);
-    const int samples = std::is_floating_point_v<T> ? 3 : 1;
-    // Under the sanitizers, the pairs whose index sum is a multiple of 4 (every preset still on
-    // both sides) and one sample.
+    // Under the sanitizers one sample, and only the pairs whose index sum is a multiple of 4
+    // (every preset still on both sides).
+    const int samples = std::is_floating_point_v<T> && !test::sanitized ? 3 : 1;
     for (std::size_t ia = 0; ia < ps.size(); ++ia)
         for (std::size_t ib = 0; ib < ps.size(); ++ib) {
             if (test::sanitized && (ia + ib) % 4 != 0) continue;
             const Preset &a = ps[ia], &b = ps[ib];
             for (PresetRep rb : all_reps)
-                for (int n = 0; n < (test::sanitized ? 1 : samples); ++n) {
+                for (int n = 0; n < samples; ++n) {
                     const Quat<T> q0 = rng.next<T>(); // a reference attitude
                     const std::array<T, 4> qa = write<4>(a, PresetRep::quaternion, q0);
                     std::array<T, 9> mid{};

@@ -8,7 +8,8 @@
 // float / double: batch to_euler 124 / 128 ns per element against the scalar loop's 47 / 73).
 // There the batch conversions call the scalar ones element by element instead: the same results
 // as the scalar conversions, bit for bit, at their speed. With SSE4.1 (-march=x86-64-v2) and up,
-// and on other architectures, the kernels run (2-13× the scalar loop with AVX2 and AVX-512).
+// and on other architectures, the kernels run (measured: 2–5× the scalar loop from x86-64-v2 on,
+// 4–13× with -march=native on an AVX-512 machine).
 #pragma once
 
 namespace orient::batch::detail {

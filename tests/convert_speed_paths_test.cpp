@@ -6,7 +6,10 @@
 //   beside every switching point of both reductions, signed zeros, subnormal, top-binade,
 //   infinite and NaN arguments;
 // - orient/convert/axis_angle.hpp: to_axis_angle for w ≠ 0 (the sign of w folded into the axis
-//   factor) against the canonical-quaternion form it replaces, and q against −q.
+//   factor) against the canonical-quaternion form it replaces, and q against −q; to_quat(AxisAngle)
+//   (w = |cos h|, the sign in the sine's factor) against canonical() of (axis·sin h, cos h);
+// - orient/quaternion.hpp: canonical's multiplication by copysign(1, w) against the sign flip by
+//   branches it replaces, signed zeros included.
 // Accuracy against 50-digit references is tested elsewhere (atan2_test.cpp, convert_test.cpp);
 // here only the equality of the two forms.
 #include "support/bits.hpp"
@@ -205,6 +208,78 @@ TYPED_TEST(AxisAngleFastPath, SignOfWInTheFactorIsTheCanonicalForm) {
         expect_same_axis_angle(got, axis_angle_from_canonical(q), q);
         // q and −q are one rotation and, but for w = 0, one canonical quaternion: the same bits.
         if (q.w != T(0)) expect_same_axis_angle(orient::to_axis_angle(-q), got, q);
+    }
+}
+
+/// canonical as it was written before its common case became q·copysign(1, w): the sign flip
+/// decided by branches.
+template<class T>
+Quat<T> canonical_by_branches(const Quat<T>& q) {
+    bool flip;
+    if (q.w != T(0))
+        flip = q.w < T(0);
+    else if (q.x != T(0))
+        flip = q.x < T(0);
+    else if (q.y != T(0))
+        flip = q.y < T(0);
+    else
+        flip = q.z < T(0);
+    return flip ? -q : q;
+}
+
+TYPED_TEST(AxisAngleFastPath, CanonicalByCopysignIsTheSignFlip) {
+    using T = TypeParam;
+    std::mt19937_64 rng(78);
+    std::normal_distribution<double> gauss;
+    std::vector<Quat<T>> qs;
+    for (int i = 0; i < orient::test::sweep_count(20000); ++i) {
+        const double x = gauss(rng), y = gauss(rng), z = gauss(rng), w = gauss(rng);
+        qs.push_back(Quat<T>::from_xyzw(T(x), T(y), T(z), T(w)));
+    }
+    const T tiny = std::numeric_limits<T>::denorm_min();
+    const T big = std::numeric_limits<T>::max();
+    for (const T w : {T(0.5), T(-0.5), tiny, -tiny, big, -big, T(0), -T(0)})
+        for (const T x : {T(0), -T(0), T(0.25), T(-0.25), tiny, -tiny})
+            for (const T y : {T(0), -T(0), T(-2)}) {
+                qs.push_back(Quat<T>::from_xyzw(x, y, -T(0), w));
+                qs.push_back(Quat<T>::from_xyzw(x, y, T(-1), w));
+                qs.push_back(Quat<T>::from_xyzw(y, x, T(0), w));
+            }
+    for (const Quat<T>& q : qs) {
+        const Quat<T> got = orient::canonical(q), want = canonical_by_branches(q);
+        EXPECT_TRUE(same_bits(got, want)) << q << ": " << got << " vs " << want;
+    }
+}
+
+TYPED_TEST(AxisAngleFastPath, AxisAngleToQuatIsTheCanonicalProduct) {
+    using T = TypeParam;
+    std::mt19937_64 rng(79);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> uniform(-20, 20);
+    std::vector<T> angles;
+    for (int i = 0; i < orient::test::sweep_count(20000); ++i)
+        angles.push_back(T(uniform(rng)));
+    // Either side of every odd multiple of π up to 9π (where cos(θ/2) changes sign), ±0, tiny and
+    // huge angles (outside any one turn).
+    for (int k = -9; k <= 9; k += 2) {
+        T a = T(k) * orient::pi<T>();
+        for (int step = 0; step < 4; ++step) {
+            angles.push_back(a), angles.push_back(-a);
+            a = std::nextafter(a, std::numeric_limits<T>::infinity());
+        }
+    }
+    for (const T a : {T(0), -T(0), T(1e-30), T(-1e-30), T(1e10), T(-3e7), T(2) * orient::pi<T>()})
+        angles.push_back(a);
+    for (const T angle : angles) {
+        const double x = gauss(rng), y = gauss(rng), z = gauss(rng);
+        const double n = std::sqrt(x * x + y * y + z * z);
+        const Vec3<T> axis(T(x / n), T(y / n), T(z / n));
+        const orient::AxisAngle<T> aa{axis, angle};
+        const T h = angle / T(2);
+        const Quat<T> want =
+            orient::canonical(Quat<T>::from_scalar_vector(std::cos(h), axis * std::sin(h)));
+        const Quat<T> got = orient::to_quat(aa);
+        EXPECT_TRUE(same_bits(got, want)) << "angle " << angle << ": " << got << " vs " << want;
     }
 }
 

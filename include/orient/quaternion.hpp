@@ -174,10 +174,17 @@ inline bool is_unit(const Quat<T>& q, const T& tolerance = T(16) * epsilon<T>())
 /// non-zero of x, y, z is made positive. −0 components are turned into +0 only by the sign flip.
 template<Scalar T>
 inline Quat<T> canonical(const Quat<T>& q) {
+    // The common case as a multiplication by ±1 = copysign(1, w), which compiles to bit
+    // operations: no branch on the sign of w, which random rotations mispredict (GCC turns a
+    // conditional here into one). q·(−1) is −q, signed zeros included.
+    if (q.w != T(0)) [[likely]] {
+        if constexpr (std::is_floating_point_v<T>)
+            return q * std::copysign(T(1), q.w);
+        else
+            return q.w < T(0) ? -q : q;
+    }
     bool flip;
-    if (q.w != T(0))
-        flip = q.w < T(0);
-    else if (q.x != T(0))
+    if (q.x != T(0))
         flip = q.x < T(0);
     else if (q.y != T(0))
         flip = q.y < T(0);

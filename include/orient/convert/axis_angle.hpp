@@ -22,7 +22,17 @@ inline Quat<T> to_quat(const AxisAngle<T>& aa) {
     using std::cos;
     using std::sin;
     const T h = aa.angle / T(2);
-    return canonical(Quat<T>::from_scalar_vector(cos(h), aa.axis * sin(h)));
+    if constexpr (std::is_floating_point_v<T>) {
+        // canonical() without its test: cos(h) of a float or double h is never 0 (nor −0), so
+        // the sign rule is w = |cos h| and the vector part's factor sin(h)·sign(cos h), the same
+        // bits as canonical's q·(±1); no branch on the sign, which varies with the angle.
+        using std::abs;
+        using std::copysign;
+        const T c = cos(h);
+        return Quat<T>::from_scalar_vector(abs(c), aa.axis * (sin(h) * copysign(T(1), c)));
+    } else {
+        return canonical(Quat<T>::from_scalar_vector(cos(h), aa.axis * sin(h)));
+    }
 }
 
 /// The rotation by `angle` radians about the coordinate axis `a`: exactly (sin(θ/2)·e_a, cos(θ/2)),

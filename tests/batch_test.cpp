@@ -45,6 +45,18 @@ T ulps_apart(const T& a, const T& b, const T& scale) {
     return abs(a - b) / (orient::epsilon<T>() * scale);
 }
 
+/// ulps_apart of two angles in (−π, π] as angles, in units of ε·π: their difference taken the
+/// short way round, so π and −π + δ (the same turn to within δ; which one a result lands on near
+/// ±π depends on the sign of a near-zero atan2 argument, where contraction may differ) are δ
+/// apart, not 2π.
+template<class T>
+T angle_ulps_apart(const T& a, const T& b) {
+    using std::abs;
+    using std::min;
+    const T d = abs(a - b);
+    return min(d, abs(T(2) * orient::pi<T>() - d)) / (orient::epsilon<T>() * orient::pi<T>());
+}
+
 /// Expects a and b equal component by component: bit for bit, or within `ulps` when FMA
 /// contraction may differ.
 template<class T>
@@ -536,7 +548,7 @@ void expect_euler_matches_scalar(const std::array<T, 3>& got, bool got_locked,
         return;
     }
     for (std::size_t k = 0; k < 3; ++k) {
-        const double u = double(ulps_apart(got[k], scalar.angles.angles[k], orient::pi<T>()));
+        const double u = double(angle_ulps_apart(got[k], scalar.angles.angles[k]));
         worst_ulps = std::max(worst_ulps, u);
         EXPECT_LE(u, 4.0) << s << " element " << i << " angle " << k << ": " << got[k] << " vs "
                           << scalar.angles.angles[k];

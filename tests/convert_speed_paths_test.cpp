@@ -9,12 +9,16 @@
 //   factor) against the canonical-quaternion form it replaces, and q against −q; to_quat(AxisAngle)
 //   (w = |cos h|, the sign in the sine's factor) against canonical() of (axis·sin h, cos h);
 // - orient/quaternion.hpp: canonical's multiplication by copysign(1, w) against the sign flip by
-//   branches it replaces, signed zeros included.
+//   branches it replaces, signed zeros included;
+// - orient/convert/euler.hpp: to_euler's three atan2 in lanes (atan2_rounded_lanes) against the
+//   three calls, in all 24 conventions, near and at gimbal lock too; float to_quat(EulerAngles)
+//   with orient's sincos against the batch kernel, which has always used it.
 // Accuracy against 50-digit references is tested elsewhere (atan2_test.cpp, convert_test.cpp);
 // here only the equality of the two forms.
 #include "support/bits.hpp"
 #include "support/orient_test.hpp"
 
+#include <orient/batch.hpp>
 #include <orient/detail/atan2.hpp>
 
 #include <algorithm>
@@ -280,6 +284,101 @@ TYPED_TEST(AxisAngleFastPath, AxisAngleToQuatIsTheCanonicalProduct) {
             orient::canonical(Quat<T>::from_scalar_vector(std::cos(h), axis * std::sin(h)));
         const Quat<T> got = orient::to_quat(aa);
         EXPECT_TRUE(same_bits(got, want)) << "angle " << angle << ": " << got << " vs " << want;
+    }
+}
+
+/// a and b the same bits, or, where a·b + c may be contracted, within 4ε of each other: for
+/// quantities of order 1 (angles in radians, unit quaternions' components) computed by two
+/// paths that the compiler fuses differently, where a fused product in a cancelling difference
+/// (b·c − a·d) moves a small result by many of its own ulps but not by more than that.
+template<class T>
+bool same_bits_unless_contracted_absolute(T a, T b) {
+    if (!orient::test::fp_contraction_possible || std::isnan(a) || std::isnan(b))
+        return same_bits(a, b);
+    using std::abs;
+    return abs(a - b) <= T(4) * std::numeric_limits<T>::epsilon();
+}
+
+template<class T>
+class EulerLanes : public ::testing::Test {};
+TYPED_TEST_SUITE(EulerLanes, Builtins);
+
+/// Random unit quaternions, and quaternions at and near the gimbal lock of every convention
+/// (the lanes path runs away from the lock only; the lock paths are the calls).
+template<class T>
+std::vector<Quat<T>> euler_lane_inputs() {
+    std::mt19937_64 rng(80);
+    std::normal_distribution<double> gauss;
+    std::vector<Quat<T>> qs;
+    for (int i = 0; i < orient::test::sweep_count(4000); ++i) {
+        const double x = gauss(rng), y = gauss(rng), z = gauss(rng), w = gauss(rng);
+        const double n = std::sqrt(x * x + y * y + z * z + w * w);
+        qs.push_back(Quat<T>::from_xyzw(T(x / n), T(y / n), T(z / n), T(w / n)));
+    }
+    for (const orient::EulerSequence& s : orient::seq::all)
+        for (const double middle_offset : {0.0, 1e-9, 1e-4, 0.1})
+            for (const double outer : {0.3, -2.0}) {
+                const double m =
+                    s.is_tait_bryan() ? orient::pi<double>() / 2 - middle_offset : middle_offset;
+                const Quat<double> r =
+                    orient::to_quat(orient::EulerAngles<double>(s, {outer, m, 0.7 * outer}));
+                qs.push_back(Quat<T>::from_xyzw(T(r.x), T(r.y), T(r.z), T(r.w)));
+            }
+    return qs;
+}
+
+TYPED_TEST(EulerLanes, ToEulerIsTheThreeAtan2Form) {
+    using T = TypeParam;
+    namespace d = orient::detail;
+    if constexpr (!d::atan2_lanes_vectorise<T>) GTEST_SKIP() << "the lanes path is not compiled";
+    int checked = 0;
+    for (const Quat<T>& q : euler_lane_inputs<T>())
+        for (const orient::EulerSequence& s : orient::seq::all) {
+            const d::EulerLayout& L = d::euler_layout(s);
+            const d::EulerParts<T> p = d::euler_parts(q, L);
+            const T k = d::gimbal_lock_threshold(orient::default_gimbal_lock_tolerance<T>());
+            const orient::EulerResult<T> got = orient::to_euler(q, s);
+            if (d::euler_lock(p, k) != d::EulerLock::none) continue; // the calls themselves
+            const std::array<T, 3> t{
+                d::atan2_half_open(p.b * p.c - p.a * p.d, p.a * p.c + p.b * p.d),
+                d::euler_middle(q, p, L),
+                d::atan2_half_open(p.b * p.c + p.a * p.d, p.a * p.c - p.b * p.d)};
+            const orient::EulerResult<T> want = d::euler_result_from_internal(t, s, L, false);
+            ++checked;
+            EXPECT_FALSE(got.gimbal_lock);
+            for (int n = 0; n < 3; ++n)
+                EXPECT_TRUE(same_bits_unless_contracted_absolute(got.angles[n], want.angles[n]))
+                    << s << ' ' << q << " angle " << n << ": " << got.angles[n] << " vs "
+                    << want.angles[n];
+        }
+    EXPECT_GT(checked, 1000);
+}
+
+TYPED_TEST(EulerLanes, FloatToQuatIsTheBatchKernel) {
+    using T = TypeParam;
+    if constexpr (!std::is_same_v<T, float> || !orient::batch::detail::euler_vectorised<T>)
+        GTEST_SKIP() << "to_quat uses orient's sincos for float on vectorising targets only";
+    std::mt19937_64 rng(81);
+    std::uniform_real_distribution<double> uniform(-7, 7);
+    std::vector<std::array<T, 3>> angles;
+    for (int i = 0; i < orient::test::sweep_count(4000); ++i)
+        angles.push_back({T(uniform(rng)), T(uniform(rng)), T(uniform(rng))});
+    // Half-turns, signed zeros and angles beyond sincos's range (the C library's there).
+    const T pi = orient::pi<T>();
+    for (const T a : {T(0), -T(0), pi, -pi, T(2) * pi, T(1e7), T(-5e6)})
+        angles.push_back({a, T(0.5), -a}), angles.push_back({T(0.25), a, a});
+    std::vector<Quat<T>> batch(angles.size());
+    for (const orient::EulerSequence& s : orient::seq::all) {
+        orient::batch::to_quat<T>(angles, s, std::span(batch));
+        for (std::size_t i = 0; i < angles.size(); ++i) {
+            const Quat<T> got = orient::to_quat(orient::EulerAngles<T>(s, angles[i]));
+            EXPECT_TRUE(same_bits_unless_contracted_absolute(got.x, batch[i].x) &&
+                        same_bits_unless_contracted_absolute(got.y, batch[i].y) &&
+                        same_bits_unless_contracted_absolute(got.z, batch[i].z) &&
+                        same_bits_unless_contracted_absolute(got.w, batch[i].w))
+                << s << ' ' << angles[i][0] << ' ' << angles[i][1] << ' ' << angles[i][2] << ": "
+                << got << " vs " << batch[i];
+        }
     }
 }
 

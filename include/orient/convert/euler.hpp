@@ -13,6 +13,7 @@
 #pragma once
 
 #include "../detail/atan2.hpp"
+#include "../detail/sincos.hpp"
 #include "../euler.hpp"
 #include "axis_angle.hpp"
 
@@ -34,7 +35,24 @@ inline Quat<T> axis_rotation_product(Axis b0, const T& t0, Axis b1, const T& t1,
     using std::cos;
     using std::sin;
     const T h0 = t0 / T(2), h1 = t1 / T(2), h2 = t2 / T(2);
-    const T c0 = cos(h0), s0 = sin(h0), c1 = cos(h1), s1 = sin(h1), c2 = cos(h2), s2 = sin(h2);
+    T c0, s0, c1, s1, c2, s2;
+    if constexpr (std::is_same_v<T, float> && atan2_lanes_vectorise<T>) {
+        // float: the three half-angles' sin and cos by orient's branch-free sincos, inline (the
+        // batch kernel's, so the two agree bit for bit; correctly rounded but within 2^−12 ulp of
+        // a tie): measured 23 against 25 ns (ZYX) and 23 against 31 ns (ZXZ) with the C
+        // library's sincosf. |h| beyond its range: the C library's. For double, orient's sincos
+        // measured slower than the C library's (50 against 42 ns for ZYX).
+        const bool r0 = sincos_reduces(h0), r1 = sincos_reduces(h1), r2 = sincos_reduces(h2);
+        if (r0 & r1 & r2) [[likely]] {
+            const std::array<SinCos<T>, 4> u = sincos_lanes<T>({h0, h1, h2, T(0)});
+            c0 = u[0].cos, s0 = u[0].sin, c1 = u[1].cos, s1 = u[1].sin, c2 = u[2].cos,
+            s2 = u[2].sin;
+        } else {
+            c0 = cos(h0), s0 = sin(h0), c1 = cos(h1), s1 = sin(h1), c2 = cos(h2), s2 = sin(h2);
+        }
+    } else {
+        c0 = cos(h0), s0 = sin(h0), c1 = cos(h1), s1 = sin(h1), c2 = cos(h2), s2 = sin(h2);
+    }
     const int a = index(b0), b = index(b1), d = 3 - a - b;
     const T sigma = (b - a + 3) % 3 == 1 ? T(1) : T(-1);
     // u0 ⊗ u1 = (c0 c1, s0 c1 e_a + c0 s1 e_b + s0 s1 e_a × e_b).
@@ -51,9 +69,11 @@ inline Quat<T> axis_rotation_product(Axis b0, const T& t0, Axis b1, const T& t1,
         v1 = p1 * c2 + sigma * (s2 * p2);
         v2 = p2 * c2 - sigma * (s2 * p1);
     }
-    T v[3];
-    v[a] = v0, v[b] = v1, v[d] = v2;
-    return Quat<T>::from_xyzw(v[0], v[1], v[2], w);
+    // Placed by conditionals on the indices (the same from call to call over one sequence, so
+    // well predicted) rather than stored to v[a], v[b], v[d]: stores to computed stack slots and
+    // the reloads behind them held up the loop over elements.
+    const auto component = [&](int n) { return n == a ? v0 : n == b ? v1 : v2; };
+    return Quat<T>::from_xyzw(component(0), component(1), component(2), w);
 }
 
 /// The quaternion of a three-axis sequence's angles, before the sign rule: R_A(e0) R_B(e1) R_C(e2)
@@ -69,7 +89,10 @@ inline Quat<T> three_axis_quat(const T& e0, const T& e1, const T& e2, Axis a0, A
 
 /// The quaternion of Euler angles, w ≥ 0. Every sequence (1 to 3 axes, either frame) is the
 /// product of rotations about coordinate axes in the order the convention states (three axes:
-/// detail::axis_rotation_product, the product with its zero terms left out).
+/// detail::axis_rotation_product, the product with its zero terms left out). The half-angles'
+/// sin and cos: the C library's, except for three-axis float sequences on targets where orient's
+/// kernels vectorise (SSE4.1 and up, and non-x86), which take orient's sincos (correctly rounded
+/// but within 2^−12 ulp of a tie; faster there, and the batch kernel's, so the two agree).
 template<Scalar T>
 inline Quat<T> to_quat(const EulerAngles<T>& e) {
     const EulerSequence& s = e.sequence;
@@ -151,11 +174,16 @@ inline const EulerLayout& euler_layout(const EulerSequence& s) {
                                                   index(s.axis(2)) + (s.is_extrinsic() ? 27 : 0))];
 }
 
+/// An atan2 result mapped into (−π, π] (atan2 gives −π for y = −0, x < 0).
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T half_open(const T& a) {
+    return a <= -pi<T>() ? pi<T>() : a;
+}
+
 /// atan2 mapped into (−π, π] (atan2 gives −π for y = −0, x < 0).
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_half_open(const T& y, const T& x) {
-    const T a = atan2_rounded(y, x);
-    return a <= -pi<T>() ? pi<T>() : a;
+    return half_open(atan2_rounded(y, x));
 }
 
 /// The Bernardes–Viollet decomposition of q (need not be unit: every quantity is a ratio).
@@ -193,12 +221,32 @@ ORIENT_BATCH_ALWAYS_INLINE EulerParts<T> euler_parts(const Quat<T>& q, const Eul
 /// d² − b² = −4 q_i q_k), so m = atan2(2(w q_j − q_i q_k), |ab|·|cd|) with no cancellation
 /// between rounded norms near the lock.
 template<Scalar T>
-ORIENT_BATCH_ALWAYS_INLINE T euler_middle(const Quat<T>& q, const EulerParts<T>& p,
-                                          const EulerLayout& L) {
-    if (!L.tait) return T(2) * atan2_rounded(p.ncd, p.nab);
+struct Atan2Arguments {
+    T y, x;
+};
+
+/// The middle angle's atan2 arguments (y, x): proper Euler (|cd|, |ab|), the angle is twice their
+/// atan2; Tait–Bryan (2(w q_j − q_i q_k), |ab|·|cd|), the angle is their atan2.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE Atan2Arguments<T>
+euler_middle_arguments(const Quat<T>& q, const EulerParts<T>& p, const EulerLayout& L) {
+    if (!L.tait) return {p.ncd, p.nab};
     const T qv[3] = {q.x, q.y, q.z};
     const T qk = L.eps > 0 ? qv[L.k] : -qv[L.k];
-    return atan2_rounded(T(2) * (q.w * qv[L.j] - qv[L.i] * qk), p.nab * p.ncd);
+    return {T(2) * (q.w * qv[L.j] - qv[L.i] * qk), p.nab * p.ncd};
+}
+
+/// The middle angle from the atan2 of its arguments (euler_middle_arguments).
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T euler_middle_from_atan2(const T& a, const EulerLayout& L) {
+    return L.tait ? a : T(2) * a;
+}
+
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T euler_middle(const Quat<T>& q, const EulerParts<T>& p,
+                                          const EulerLayout& L) {
+    const Atan2Arguments<T> m = euler_middle_arguments(q, p, L);
+    return euler_middle_from_atan2(atan2_rounded(m.y, m.x), L);
 }
 
 /// Which limit, if any, the middle angle is within `tolerance` of: internal t2 ≤ τ (low: only
@@ -244,13 +292,39 @@ inline EulerSequence completed_sequence(const EulerSequence& s) {
                          s.frame());
 }
 
+/// The result of to_euler from the internal angles (t1, middle, t3): the sequence's own angles,
+/// a Tait–Bryan third angle's −π turned into π.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE EulerResult<T>
+euler_result_from_internal(const std::array<T, 3>& t, const EulerSequence& s, const EulerLayout& L,
+                           bool locked) {
+    std::array<T, 3> a = L.from_internal(t);
+    // The sign flip of a Tait–Bryan third angle can turn π into −π.
+    for (std::size_t n : {std::size_t(0), std::size_t(2)})
+        if (a[n] <= -pi<T>()) a[n] = pi<T>();
+    return EulerResult<T>{EulerAngles<T>(s, a), locked, T(0)};
+}
+
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE EulerResult<T>
 to_euler_three_axis(const Quat<T>& q, const EulerSequence& s, const T& lock_tolerance) {
     const EulerLayout& L = euler_layout(s);
     const EulerParts<T> p = euler_parts(q, L);
     const EulerLock lock = euler_lock(p, gimbal_lock_threshold(lock_tolerance));
-    std::array<T, 3> t{T(0), euler_middle(q, p, L), T(0)};
+    std::array<T, 3> t;
+    if constexpr (atan2_lanes_vectorise<T>) {
+        // Away from the lock the three atan2 are independent: one vector evaluation
+        // (atan2_rounded_lanes; the same values as the three calls below, at the cost of one).
+        if (lock == EulerLock::none) [[likely]] {
+            const Atan2Arguments<T> m = euler_middle_arguments(q, p, L);
+            const std::array<T, 4> a =
+                atan2_rounded_lanes<T>({m.y, p.b * p.c - p.a * p.d, p.b * p.c + p.a * p.d, T(0)},
+                                       {m.x, p.a * p.c + p.b * p.d, p.a * p.c - p.b * p.d, T(1)});
+            t = {half_open(a[1]), euler_middle_from_atan2(a[0], L), half_open(a[2])};
+            return euler_result_from_internal(t, s, L, false);
+        }
+    }
+    t = {T(0), euler_middle(q, p, L), T(0)};
     // At lock the angle that is the sequence's third (t1 for intrinsic, t3 for extrinsic) is 0
     // and the other outer angle takes the determined sum (low) or difference (high).
     if (lock == EulerLock::low) {
@@ -266,11 +340,7 @@ to_euler_three_axis(const Quat<T>& q, const EulerSequence& s, const T& lock_tole
         t[0] = atan2_half_open(p.b * p.c - p.a * p.d, p.a * p.c + p.b * p.d);
         t[2] = atan2_half_open(p.b * p.c + p.a * p.d, p.a * p.c - p.b * p.d);
     }
-    std::array<T, 3> a = L.from_internal(t);
-    // The sign flip of a Tait–Bryan third angle can turn π into −π.
-    for (std::size_t n : {std::size_t(0), std::size_t(2)})
-        if (a[n] <= -pi<T>()) a[n] = pi<T>();
-    return EulerResult<T>{EulerAngles<T>(s, a), lock != EulerLock::none, T(0)};
+    return euler_result_from_internal(t, s, L, lock != EulerLock::none);
 }
 
 /// to_euler for a one- or two-axis sequence (a projection; see to_euler), out of line so that

@@ -30,8 +30,10 @@
 
 #include "atan2.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -157,6 +159,20 @@ ORIENT_BATCH_ALWAYS_INLINE SinCos<T> sincos(T x) {
         return sincos_float<Vector>(x);
     else
         return sincos_double<Vector>(x);
+}
+
+/// sin and cos of four arguments, lane k the same values as sincos<T, true>(x[k]) (the select
+/// form: no branch on the quadrant, which varies from call to call): for scalar code with several
+/// independent angles (the three of an Euler sequence). The compiler may turn the loop into one
+/// vector evaluation; GCC 12 in to_quat(EulerAngles) keeps it scalar, which still measured faster
+/// than three calls of the C library's sincosf. The same precondition per lane:
+/// sincos_reduces(x[k]).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE std::array<SinCos<T>, 4> sincos_lanes(const std::array<T, 4>& x) {
+    std::array<SinCos<T>, 4> r{};
+    for (std::size_t k = 0; k < 4; ++k)
+        r[k] = sincos<T, true>(x[k]);
+    return r;
 }
 
 } // namespace orient::detail

@@ -180,7 +180,7 @@ ORIENT_BATCH_ALWAYS_INLINE T half_open(const T& a) {
     return a <= -pi<T>() ? pi<T>() : a;
 }
 
-/// atan2 mapped into (−π, π] (atan2 gives −π for y = −0, x < 0).
+/// atan2_rounded(y, x) mapped into (−π, π] by half_open.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_half_open(const T& y, const T& x) {
     return half_open(atan2_rounded(y, x));
@@ -215,11 +215,7 @@ ORIENT_BATCH_ALWAYS_INLINE EulerParts<T> euler_parts(const Quat<T>& q, const Eul
     return p;
 }
 
-/// The middle angle in the sequence's own range. Proper Euler: t2 = 2·atan2(|cd|, |ab|).
-/// Tait–Bryan: m = t2 − π/2, whose sine is (|cd|² − |ab|²)/n and cosine 2|ab||cd|/n; the
-/// difference of squares is 4(w·q_j − q_i·q_k) exactly in the components (c² − a² = 4 w q_j,
-/// d² − b² = −4 q_i q_k), so m = atan2(2(w q_j − q_i q_k), |ab|·|cd|) with no cancellation
-/// between rounded norms near the lock.
+/// The arguments (y, x) of one atan2.
 template<Scalar T>
 struct Atan2Arguments {
     T y, x;
@@ -242,6 +238,11 @@ ORIENT_BATCH_ALWAYS_INLINE T euler_middle_from_atan2(const T& a, const EulerLayo
     return L.tait ? a : T(2) * a;
 }
 
+/// The middle angle in the sequence's own range. Proper Euler: t2 = 2·atan2(|cd|, |ab|).
+/// Tait–Bryan: m = t2 − π/2, whose sine is (|cd|² − |ab|²)/n and cosine 2|ab||cd|/n; the
+/// difference of squares is 4(w·q_j − q_i·q_k) exactly in the components (c² − a² = 4 w q_j,
+/// d² − b² = −4 q_i q_k), so m = atan2(2(w q_j − q_i q_k), |ab|·|cd|) with no cancellation
+/// between rounded norms near the lock.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE T euler_middle(const Quat<T>& q, const EulerParts<T>& p,
                                           const EulerLayout& L) {

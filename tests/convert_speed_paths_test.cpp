@@ -330,7 +330,8 @@ std::vector<Quat<T>> euler_lane_inputs() {
 TYPED_TEST(EulerLanes, ToEulerIsTheThreeAtan2Form) {
     using T = TypeParam;
     namespace d = orient::detail;
-    if constexpr (!d::atan2_lanes_vectorise<T>) GTEST_SKIP() << "the lanes path is not compiled";
+    if constexpr (!orient::batch::detail::angle_kernels_vectorise<T>)
+        GTEST_SKIP() << "the lanes path is not compiled";
     int checked = 0;
     for (const Quat<T>& q : euler_lane_inputs<T>())
         for (const orient::EulerSequence& s : orient::seq::all) {

@@ -64,8 +64,7 @@ inline void convert_each(std::string_view call, std::span<const In> in, std::spa
 /// where the target's vector instructions carry them (orient/batch/vector_target.hpp; not on
 /// baseline x86-64, where the scalar conversions run element by element).
 template<class T>
-inline constexpr bool angles_vectorised =
-    (std::is_same_v<T, float> || std::is_same_v<T, double>)&&target_vectorises_angle_kernels;
+inline constexpr bool angles_vectorised = angle_kernels_vectorise<T>;
 
 /// Block size of the angle kernels: the elements are copied into component arrays of this many
 /// elements, converted, and copied out (array-of-structures input and output, and in-place

@@ -12,6 +12,8 @@
 // 4–13× with -march=native on an AVX-512 machine).
 #pragma once
 
+#include <type_traits>
+
 namespace orient::batch::detail {
 
 #if (defined(__x86_64__) || defined(_M_X64) || defined(__i386__)) && !defined(__SSE4_1__) &&       \
@@ -20,5 +22,14 @@ inline constexpr bool target_vectorises_angle_kernels = false;
 #else
 inline constexpr bool target_vectorises_angle_kernels = true;
 #endif
+
+/// The scalar types whose angle-kernel code (orient's branch-free atan2 and sincos in their
+/// select forms) vectorises on this target: float and double, where
+/// target_vectorises_angle_kernels. The batch angle conversions run their kernels for these
+/// types, and the scalar Euler conversions evaluate their independent atan2 (and, for float,
+/// sin and cos) in lanes.
+template<class T>
+inline constexpr bool angle_kernels_vectorise =
+    (std::is_same_v<T, float> || std::is_same_v<T, double>)&&target_vectorises_angle_kernels;
 
 } // namespace orient::batch::detail

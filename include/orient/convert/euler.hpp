@@ -36,7 +36,7 @@ inline Quat<T> axis_rotation_product(Axis b0, const T& t0, Axis b1, const T& t1,
     using std::sin;
     const T h0 = t0 / T(2), h1 = t1 / T(2), h2 = t2 / T(2);
     T c0, s0, c1, s1, c2, s2;
-    if constexpr (std::is_same_v<T, float> && atan2_lanes_vectorise<T>) {
+    if constexpr (std::is_same_v<T, float> && batch::detail::angle_kernels_vectorise<T>) {
         // float: the three half-angles' sin and cos by orient's branch-free sincos, inline (the
         // batch kernel's, so the two agree bit for bit; correctly rounded but within 2^−12 ulp of
         // a tie): measured 23 against 25 ns (ZYX) and 23 against 31 ns (ZXZ) with the C
@@ -313,7 +313,7 @@ to_euler_three_axis(const Quat<T>& q, const EulerSequence& s, const T& lock_tole
     const EulerParts<T> p = euler_parts(q, L);
     const EulerLock lock = euler_lock(p, gimbal_lock_threshold(lock_tolerance));
     std::array<T, 3> t;
-    if constexpr (atan2_lanes_vectorise<T>) {
+    if constexpr (batch::detail::angle_kernels_vectorise<T>) {
         // Away from the lock the three atan2 are independent: one vector evaluation
         // (atan2_rounded_lanes; the same values as the three calls below, at the cost of one).
         if (lock == EulerLock::none) [[likely]] {

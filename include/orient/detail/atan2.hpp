@@ -408,19 +408,13 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_rounded(const T& y, const T& x) {
     }
 }
 
-/// Whether atan2_rounded_lanes is worth calling for T: float and double on targets where the
-/// select forms vectorise (orient/batch/vector_target.hpp); elsewhere its loop would run the
-/// select forms one lane at a time, slower than three atan2_rounded calls.
-template<class T>
-inline constexpr bool atan2_lanes_vectorise =
-    (std::is_same_v<T, float> ||
-     std::is_same_v<T, double>)&&batch::detail::target_vectorises_angle_kernels;
-
 /// atan2_rounded of four argument pairs at once, lane k the same value as atan2_rounded(y[k],
 /// x[k]): the select forms (atan2_float_selects, atan2_compensated_selects) in a loop over the
 /// four lanes, which the compiler can turn into one vector evaluation (GCC 12 does in to_euler:
 /// four doubles in an AVX register). For scalar code with several independent atan2 (the three
-/// angles of to_euler). float and double only.
+/// angles of to_euler). float and double only; worth calling where
+/// batch::detail::angle_kernels_vectorise<T> (elsewhere the loop runs the select forms one lane
+/// at a time, slower than separate atan2_rounded calls).
 template<class T>
 ORIENT_BATCH_ALWAYS_INLINE std::array<T, 4> atan2_rounded_lanes(const std::array<T, 4>& y,
                                                                 const std::array<T, 4>& x) {

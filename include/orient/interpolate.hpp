@@ -14,12 +14,15 @@
 // - t outside [0, 1] extrapolates (the curve continued); no function clamps t.
 #pragma once
 
+#include "batch/always_inline.hpp"
 #include "batch/select.hpp"
 #include "error.hpp"
 #include "exp_map_jacobians.hpp"
 #include "quaternion.hpp"
 #include "vector.hpp"
 
+#include <array>
+#include <cstddef>
 #include <type_traits>
 
 namespace orient {
@@ -197,16 +200,40 @@ namespace detail {
 /// a_i = a_{i−1} (t² − i²) / (i (2i + 1)), cut after 8 terms (i = 0…7), the last one scaled by
 /// 1 + μ to balance the truncation error over x ∈ [cos(π/4), 1], t ∈ [0, 1]. μ was found here by a
 /// ternary search minimising the maximum error of the slerp built from it (on a 300 × 300 grid in
-/// long double, checked on 2000 × 2000): μ = 0.152707256669273575, maximum error 1.86e-9. Evaluated
-/// by Horner's rule in y = x − 1.
+/// long double, checked on 2000 × 2000): μ = 0.152707256669273575, maximum error 1.86e-9.
+/// Evaluated in y = x − 1 as w = Σ_{k=0}^{7} e_k y^k, e_k = a_k (the last times 1 + μ): the
+/// coefficients depend on t only, so they are formed once per t (once per batch in the batch
+/// kernels, orient/batch/interpolate.hpp) and each y costs seven multiply-adds by Horner's rule,
+/// half the multiplications of the nested form t·(1 + c₁y(1 + c₂y(…))). For t ∈ [0, 1] and y ≤ 0
+/// every term a_k y^k is ≥ 0, so Horner's rule adds without cancellation. Exact where the series
+/// terminates: t = 0 gives 0 and t = 1 gives 1 (a_1 = 0), for every y.
+template<Scalar T>
+struct SlerpWeight {
+    std::array<T, 8> e;
+    ORIENT_BATCH_ALWAYS_INLINE explicit SlerpWeight(const T& t) {
+        // 1 + μ, as described above.
+        const T one_plus_mu = T(1) + T(0.152707256669273575L);
+        const T t2 = t * t;
+        e[0] = t;
+        for (std::size_t k = 1; k <= 7; ++k) {
+            const int i = static_cast<int>(k);
+            // The reciprocal of the constant i(2i + 1): a constant itself for float and double.
+            const T c = (t2 - T(i * i)) * (T(1) / T(i * (2 * i + 1)));
+            e[k] = e[k - 1] * (k == 7 ? c * one_plus_mu : c);
+        }
+    }
+    ORIENT_BATCH_ALWAYS_INLINE T operator()(const T& y) const {
+        T r = e[7];
+        for (std::size_t k = 7; k-- > 0;)
+            r = r * y + e[k];
+        return r;
+    }
+};
+
+/// SlerpWeight<T>(t)(y): the weight of one end for one y.
 template<Scalar T>
 inline T slerp_weight_polynomial(const T& t, const T& y) {
-    static const T one_plus_mu = T(1) + T(0.152707256669273575L);
-    const T t2 = t * t;
-    T s = T(1) + one_plus_mu * (t2 - T(49)) / T(7 * 15) * y;
-    for (int i = 6; i >= 1; --i)
-        s = T(1) + (t2 - T(i * i)) / T(i * (2 * i + 1)) * y * s;
-    return t * s;
+    return SlerpWeight<T>(t)(y);
 }
 
 /// Eberly's slerp from a to e (a·e ≥ 0, e already chosen) at t: the arc halved at the midpoint

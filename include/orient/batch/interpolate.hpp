@@ -23,8 +23,6 @@
 #include "select.hpp"
 #include "soa.hpp"
 
-#include <array>
-
 namespace orient::batch {
 namespace detail {
 
@@ -178,37 +176,15 @@ struct NlerpInteriorElement {
     }
 };
 
-/// Eberly's slerp weight w(s, y) = s·P(s², y) (orient::detail::slerp_weight_polynomial, the same
-/// operations in the same order) with the seven coefficients, which depend on s only, computed
-/// once: per pair only the Horner steps in y remain.
-template<Scalar T>
-struct EberlyWeight {
-    T s;
-    std::array<T, 7> c; // c[i − 1] multiplies y in Horner step i; c[6] includes 1 + μ
-    ORIENT_BATCH_ALWAYS_INLINE explicit EberlyWeight(T s_) : s(s_) {
-        // 1 + μ of orient::detail::slerp_weight_polynomial (interpolate.hpp); the batch tests
-        // compare with the scalar slerp_fast, so a change there that is not made here shows.
-        const T one_plus_mu = T(1) + T(0.152707256669273575L);
-        const T t2 = s * s;
-        c[6] = one_plus_mu * (t2 - T(49)) / T(7 * 15);
-        for (int i = 6; i >= 1; --i)
-            c[static_cast<std::size_t>(i - 1)] = (t2 - T(i * i)) / T(i * (2 * i + 1));
-    }
-    ORIENT_BATCH_ALWAYS_INLINE T operator()(const T& y) const {
-        T r = T(1) + c[6] * y;
-        for (std::size_t i = 6; i >= 1; --i)
-            r = T(1) + c[i - 1] * y * r;
-        return s * r;
-    }
-};
-
 /// slerp_fast(a, b, t) for unit a, b without branches or calls: Eberly's weights after the same
 /// midpoint reduction as orient::slerp_fast, the midpoint normalised by the branch-free 1/√
 /// instead of sqrt and division.
 template<Scalar T>
 struct SlerpFastElement {
     bool first_half;
-    EberlyWeight<T> wp, wq; // weights of the start and the end of the half arc
+    // The weights of the start and the end of the half arc: orient::slerp_fast's polynomials,
+    // their coefficients formed here (once per batch for one t).
+    orient::detail::SlerpWeight<T> wp, wq;
 
     static T half_arc_parameter(T t) { return select(t <= T(0.5), T(2) * t, T(2) * t - T(1)); }
     explicit SlerpFastElement(T t)

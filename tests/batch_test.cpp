@@ -208,6 +208,28 @@ std::size_t random_count() {
     return std::is_floating_point_v<T> ? 1000 : 40;
 }
 
+// multiply_add rounds once where the target has FMA and twice elsewhere: a = 1 + 2^−h (h half the
+// digits, rounded up), a·a = 1 + 2^(1−h) + 2^(−2h) exactly, whose last term is half an ulp of 1
+// or less: a·a rounds to 1 + 2^(1−h), so a·a − (1 + 2^(1−h)) is 0 in two roundings and 2^(−2h)
+// fused (exact). For other types (multiprecision) never fused.
+TYPED_TEST(BatchTest, MultiplyAddFusesExactlyWhereTheTargetHasFma) {
+    using T = TypeParam;
+    using std::ldexp;
+    const int h = (std::numeric_limits<T>::digits + 1) / 2;
+    const T a = T(1) + ldexp(T(1), -h), c = -(T(1) + ldexp(T(1), 1 - h));
+    const T fused = batch::detail::multiply_add(a, a, c);
+    const bool fuses = batch::detail::multiply_add_fuses<T>;
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+    EXPECT_EQ(fuses, (std::is_same_v<T, float> || std::is_same_v<T, double>));
+#else
+    EXPECT_FALSE(fuses);
+#endif
+    if (fuses)
+        EXPECT_EQ(fused, ldexp(T(1), -2 * h));
+    else
+        EXPECT_EQ(fused, a * a + c);
+}
+
 TYPED_TEST(BatchTest, MultiplyEqualsScalarProduct) {
     using T = TypeParam;
     const auto a = test_quats<T>(random_count<T>(), 1), b0 = test_quats<T>(random_count<T>(), 2);

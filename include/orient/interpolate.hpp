@@ -15,6 +15,7 @@
 #pragma once
 
 #include "batch/always_inline.hpp"
+#include "batch/multiply_add.hpp"
 #include "batch/select.hpp"
 #include "error.hpp"
 #include "exp_map_jacobians.hpp"
@@ -222,11 +223,31 @@ struct SlerpWeight {
             e[k] = e[k - 1] * (k == 7 ? c * one_plus_mu : c);
         }
     }
-    ORIENT_BATCH_ALWAYS_INLINE T operator()(const T& y) const {
-        T r = e[7];
-        for (std::size_t k = 7; k-- > 0;)
-            r = r * y + e[k];
-        return r;
+    /// The weight at y, every operation rounded on its own (as in every scalar function).
+    ORIENT_BATCH_ALWAYS_INLINE T operator()(const T& y) const { return horner<false>(y); }
+    /// The weight at y with each Horner step one batch::detail::multiply_add (fused where the
+    /// target has FMA): for the batch kernels.
+    ORIENT_BATCH_ALWAYS_INLINE T fused(const T& y) const { return horner<true>(y); }
+
+private:
+    template<bool Fused>
+    ORIENT_BATCH_ALWAYS_INLINE static T step(const T& r, const T& y, const T& c) {
+        if constexpr (Fused)
+            return batch::detail::multiply_add(r, y, c);
+        else
+            return r * y + c;
+    }
+    // Written out: as a loop, GCC 12 does not unroll it (with std::fma inside), and the batch
+    // kernels' loops then do not vectorise.
+    template<bool Fused>
+    ORIENT_BATCH_ALWAYS_INLINE T horner(const T& y) const {
+        T r = step<Fused>(e[7], y, e[6]);
+        r = step<Fused>(r, y, e[5]);
+        r = step<Fused>(r, y, e[4]);
+        r = step<Fused>(r, y, e[3]);
+        r = step<Fused>(r, y, e[2]);
+        r = step<Fused>(r, y, e[1]);
+        return step<Fused>(r, y, e[0]);
     }
 };
 

@@ -20,25 +20,39 @@
 #include "blocks.hpp"
 #include "inverse_sqrt.hpp"
 #include "loop.hpp"
+#include "multiply_add.hpp"
 #include "select.hpp"
 #include "soa.hpp"
 
 namespace orient::batch {
 namespace detail {
 
-/// nlerp(a, b, t, SlerpPath::shortest) for unit a, b without branches.
+/// (1 − t)·a + u·b normalised (u = ±t, the path's sign folded into the weight of b, as the scalar
+/// nlerp does), branch-free: the blend and its squared norm by multiply_add, 1/√ by inverse_sqrt.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE Quat<T> nlerp_normalized_blend(const Quat<T>& a, const Quat<T>& b, T t,
+                                                          T u) {
+    const T s = T(1) - t;
+    const T nx = multiply_add(b.x, u, a.x * s), ny = multiply_add(b.y, u, a.y * s),
+            nz = multiply_add(b.z, u, a.z * s), nw = multiply_add(b.w, u, a.w * s);
+    const T n2 = multiply_add(nw, nw, multiply_add(nz, nz, multiply_add(ny, ny, nx * nx)));
+    const T r = inverse_sqrt(n2);
+    return Quat<T>::from_xyzw(nx * r, ny * r, nz * r, nw * r);
+}
+
+/// nlerp(a, b, t, SlerpPath::shortest) for unit a, b without branches. The path is chosen by the
+/// sign of dot(a, b) rounded as the scalar nlerp rounds it (never fused), so both take the same
+/// end.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE Quat<T> nlerp_shortest(const Quat<T>& a, const Quat<T>& b, T t) {
-    const T sign = select(dot(a, b) < T(0), T(-1), T(1));
-    const T ex = b.x * sign, ey = b.y * sign, ez = b.z * sign, ew = b.w * sign;
-    const T s = T(1) - t;
-    const T nx = a.x * s + ex * t, ny = a.y * s + ey * t, nz = a.z * s + ez * t,
-            nw = a.w * s + ew * t;
-    const T r = inverse_sqrt(nx * nx + ny * ny + nz * nz + nw * nw);
+    const bool flip = dot(a, b) < T(0);
+    const Quat<T> n = nlerp_normalized_blend(a, b, t, select(flip, -t, t));
+    const T ex = select(flip, -b.x, b.x), ey = select(flip, -b.y, b.y),
+            ez = select(flip, -b.z, b.z), ew = select(flip, -b.w, b.w);
     const bool at0 = t == T(0), at1 = t == T(1);
     return Quat<T>::from_xyzw(
-        select(at0, a.x, select(at1, ex, nx * r)), select(at0, a.y, select(at1, ey, ny * r)),
-        select(at0, a.z, select(at1, ez, nz * r)), select(at0, a.w, select(at1, ew, nw * r)));
+        select(at0, a.x, select(at1, ex, n.x)), select(at0, a.y, select(at1, ey, n.y)),
+        select(at0, a.z, select(at1, ez, n.z)), select(at0, a.w, select(at1, ew, n.w)));
 }
 
 /// Element i of t: one value for every pair, or one per pair.
@@ -164,12 +178,7 @@ struct NlerpInteriorElement {
     T t;
     explicit NlerpInteriorElement(T t_) : t(t_) {}
     ORIENT_BATCH_ALWAYS_INLINE static Quat<T> at(const Quat<T>& a, const Quat<T>& b, T t) {
-        const T sign = select(dot(a, b) < T(0), T(-1), T(1));
-        const T s = T(1) - t, u = t * sign;
-        const T nx = a.x * s + b.x * u, ny = a.y * s + b.y * u, nz = a.z * s + b.z * u,
-                nw = a.w * s + b.w * u;
-        const T r = inverse_sqrt(nx * nx + ny * ny + nz * nz + nw * nw);
-        return Quat<T>::from_xyzw(nx * r, ny * r, nz * r, nw * r);
+        return nlerp_normalized_blend(a, b, t, select(dot(a, b) < T(0), -t, t));
     }
     ORIENT_BATCH_ALWAYS_INLINE Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const {
         return at(a, b, t);
@@ -194,20 +203,24 @@ struct SlerpFastElement {
         return SlerpFastElement(t)(a, b);
     }
     ORIENT_BATCH_ALWAYS_INLINE Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const {
-        const T sign = select(dot(a, b) < T(0), T(-1), T(1));
-        const Quat<T> e = Quat<T>::from_xyzw(b.x * sign, b.y * sign, b.z * sign, b.w * sign);
+        // The path's sign from dot(a, b) rounded as the scalar slerp_fast rounds it (never fused).
+        const bool flip = dot(a, b) < T(0);
+        const Quat<T> e = Quat<T>::from_xyzw(select(flip, -b.x, b.x), select(flip, -b.y, b.y),
+                                             select(flip, -b.z, b.z), select(flip, -b.w, b.w));
         const Quat<T> sum = a + e;
-        const T n2 = dot(sum, sum); // in [2, 4]
+        const T n2 = multiply_add(
+            sum.w, sum.w,
+            multiply_add(sum.z, sum.z, multiply_add(sum.y, sum.y, sum.x * sum.x))); // in [2, 4]
         const T inv = inverse_sqrt(n2);
         const Quat<T> m = sum * inv;
-        const T y = n2 * inv / T(2) - T(1);
-        const T p = wp(y), q = wq(y);
+        const T y = multiply_add(n2 * inv, T(0.5), T(-1)); // |sum|/2 − 1
+        const T p = wp.fused(y), q = wq.fused(y);
         const T px = select(first_half, a.x, m.x), py = select(first_half, a.y, m.y),
                 pz = select(first_half, a.z, m.z), pw = select(first_half, a.w, m.w);
         const T qx = select(first_half, m.x, e.x), qy = select(first_half, m.y, e.y),
                 qz = select(first_half, m.z, e.z), qw = select(first_half, m.w, e.w);
-        return Quat<T>::from_xyzw(px * p + qx * q, py * p + qy * q, pz * p + qz * q,
-                                  pw * p + qw * q);
+        return Quat<T>::from_xyzw(multiply_add(px, p, qx * q), multiply_add(py, p, qy * q),
+                                  multiply_add(pz, p, qz * q), multiply_add(pw, p, qw * q));
     }
 };
 

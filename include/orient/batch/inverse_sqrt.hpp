@@ -9,7 +9,8 @@
 // within 1 ulp of the correctly rounded 1/√x (one more step before it measured no closer: every
 // float in [1, 4), where the error pattern repeats, and 2·10⁷ random doubles there were within
 // 1 ulp of it either way; tests/batch_test.cpp measures it).
-// Only multiplications, additions and integer operations: no branch, no call.
+// Only multiplications, additions and integer operations: no branch, no call. Where the target
+// has FMA, each step's x y²/2 is subtracted in a fused operation (orient/batch/multiply_add.hpp).
 // Precondition: x normal and positive (callers select the result away elsewhere: for zero,
 // subnormal, infinite or NaN x the value is meaningless but finite-time and harmless).
 // Other scalar types use 1 / sqrt(x) (they are not vectorised anyway).
@@ -17,6 +18,7 @@
 
 #include "../scalar.hpp"
 #include "always_inline.hpp"
+#include "multiply_add.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -33,9 +35,10 @@ ORIENT_BATCH_ALWAYS_INLINE T inverse_sqrt(const T& x) {
         constexpr int steps = std::is_same_v<T, float> ? 2 : 3;
         T y = std::bit_cast<T>(static_cast<Bits>(magic - (std::bit_cast<Bits>(x) >> 1)));
         const T half_x = T(0.5) * x;
+        // 3/2 − (x/2)·y·y as (−(x/2)·y)·y + 3/2: the same bits unfused (negation is exact).
         for (int k = 0; k < steps; ++k)
-            y = y * (T(1.5) - half_x * y * y);
-        return y + y * (T(0.5) - half_x * y * y);
+            y = y * multiply_add(-half_x * y, y, T(1.5));
+        return multiply_add(y, multiply_add(-half_x * y, y, T(0.5)), y);
     } else {
         using std::sqrt;
         return T(1) / sqrt(x);

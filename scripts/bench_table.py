@@ -9,7 +9,10 @@ Benchmarks are named <op>/<library>/<scalar>/<N>. For every name the fastest rep
      per element at N = 256 (every kernel's arrays fit the 32 KB L1 data cache: the compute
      limit, which N = 65536 (3 MB of arrays, beyond a 1 MB L2) mixes with L3 bandwidth and
      N = 2048 with L2's; the kernels are branch-free, so the small N does not flatter them as it
-     does branchy scalar code; the call's fixed cost, some tens of cycles, is included), the compute-limit goal,
+     does branchy scalar code; the call's fixed cost, some tens of cycles, is included), the
+     cycles per element from N = 64 to 256 ((t(256) − t(64))/192: the same in-L1 throughput
+     without that fixed cost, which is mostly the latency of the call's last vector iteration,
+     a constant), the compute-limit goal (judged on the latter),
      speed-up over orient's scalar loop and of two threads over one, and at N = 4,000,000 the
      fraction of the measured STREAM bandwidth (the larger of copy and triad, same scalar);
   3. the reference measurements (clock, STREAM).
@@ -22,6 +25,8 @@ from collections import defaultdict
 # Compute limits per element, float, AVX2, in cycles (issue 5); the goal is within 1.5x of them.
 # Array length of the compute-limit measurement (float batch kernels, arrays in L1).
 SMALL_N = 256
+# The shorter array of the marginal (fixed-cost-free) cycles per element, t(SMALL_N) − t(TINY_N).
+TINY_N = 64
 
 CYCLE_GOALS = {
     "quat_product": 1.0,
@@ -99,7 +104,7 @@ def main(path):
     print("|---|---|---|---|---|---|---|---|---|")
     for op, scalar, n in ops:
         o, e, g = ns(op, "orient", scalar, n), ns(op, "eigen", scalar, n), ns(op, "glm", scalar, n)
-        if o is None or n == SMALL_N:
+        if o is None or n in (SMALL_N, TINY_N):
             continue
         peers = [x for x in (e, g) if x is not None]
         ok = "–" if not peers else ("yes" if o <= min(peers) else "no")
@@ -109,10 +114,11 @@ def main(path):
     print("Batch kernels (orient/batch.hpp; best of array-of-structures and structure-of-arrays)")
     print()
     print("| op | scalar | N | layout | ns/elem | cycles/elem | cycles/elem at N = 256 |"
-          " goal (cycles, float) | × scalar loop | 2 threads × 1 | % of STREAM |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          " cycles/elem, N = 64 → 256 | goal (cycles, float) | × scalar loop | 2 threads × 1 |"
+          " % of STREAM |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for op, scalar, n in ops:
-        if n == SMALL_N:
+        if n in (SMALL_N, TINY_N):
             continue
         cands = [(ns(op, lib, scalar, n), lib) for lib in ("orient_batch", "orient_soa")
                  if ns(op, lib, scalar, n) is not None]
@@ -126,16 +132,24 @@ def main(path):
         small = [ns(op, l, scalar, SMALL_N) for l in ("orient_batch", "orient_soa")
                  if ns(op, l, scalar, SMALL_N) is not None]
         c_small = min(small) * ghz if (small and ghz) else None
+        # Per layout: (t(SMALL_N) − t(TINY_N)) / (SMALL_N − TINY_N), in cycles; the faster layout.
+        marginal = []
+        for l in ("orient_batch", "orient_soa"):
+            s_ns, t_ns = ns(op, l, scalar, SMALL_N), ns(op, l, scalar, TINY_N)
+            if s_ns is not None and t_ns is not None and ghz:
+                marginal.append((s_ns * SMALL_N - t_ns * TINY_N) / (SMALL_N - TINY_N) * ghz)
+        c_marginal = min(marginal) if marginal else None
         goal = CYCLE_GOALS.get(op)
         goal_txt = "–"
-        judged = c_small if c_small is not None else cycles
+        judged = next((c for c in (c_marginal, c_small, cycles) if c is not None), None)
         if goal is not None and scalar == "float" and n == 65536:
             goal_txt = f"{goal:g} ({'met' if judged is not None and judged <= 1.5 * goal else 'not met'})"
         frac = None
         if n == 4000000 and scalar in stream:
             frac = 100.0 * per[(op, lib, scalar, n)][1] / stream[scalar]
         print(f"| {op} | {scalar} | {n} | {lib.replace('orient_', '')} | {fmt(b)} | "
-              f"{fmt(cycles)} | {fmt(c_small) if n == 65536 else '–'} | {goal_txt} | {fmt(o / b if o else None)} | "
+              f"{fmt(cycles)} | {fmt(c_small) if n == 65536 else '–'} | "
+              f"{fmt(c_marginal) if n == 65536 else '–'} | {goal_txt} | {fmt(o / b if o else None)} | "
               f"{fmt(soa / mt if (mt and soa) else None)} | {fmt(frac, 0)} |")
     print()
     euler = []

@@ -19,7 +19,11 @@
 //   (glibc's atan2: 0.51); faster than glibc's, which it does not call.
 // - atan2_compensated<float>: the same method in float (degree-7 polynomial), for the batch
 //   kernels, where it runs at twice atan2_float's vector width: within 0.52 ulp for results
-//   above 2^−100, 1.5 ulp below (tests/atan2_test.cpp).
+//   above 2^−100, 1.5 ulp below (tests/atan2_test.cpp). Where the target has FMA its remainder
+//   and polynomial are fused (atan2_fuses_rounded), which changes their last bits only.
+// Both forms take their multiply-adds with exact products (t_k times a short part, ±1 times a
+// value) as batch::detail::multiply_add: one instruction where the target has FMA, and the same
+// value either way.
 // Signed zeros as std::atan2: atan2(±0, +0) = ±0, atan2(±0, −0) = ±π, atan2(±0, x < 0) = ±π.
 // NaN in either argument gives NaN. Infinite arguments (outside every caller's preconditions):
 // atan2(±∞, ±∞) gives NaN, where std::atan2 gives ±π/4 or ±3π/4; one infinite argument gives
@@ -27,6 +31,7 @@
 #pragma once
 
 #include "../batch/always_inline.hpp"
+#include "../batch/multiply_add.hpp"
 #include "../batch/select.hpp"
 #include "../batch/vector_target.hpp"
 #include "../scalar.hpp"
@@ -137,6 +142,53 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float_selects(float y, float x) {
     return static_cast<float>(with_sign_of(a, dy));
 }
 
+/// Whether atan2_compensated<T> fuses its remainder and polynomial (atan2_remainder,
+/// atan2_correction), which changes their rounding: only for float, which only the batch kernels
+/// use, and only where batch::detail::multiply_add fuses. The double one is also the scalar
+/// conversions' atan2 (atan2_double), which rounds every operation on its own.
+template<class T>
+inline constexpr bool atan2_fuses_rounded =
+    std::is_same_v<T, float>&& batch::detail::multiply_add_fuses<T>;
+
+/// The remainder (num_hi + num_lo) − r·(den_hi + den_lo) of atan2_compensated's quotient r: with
+/// FMA (atan2_fuses_rounded) num_hi − r·den_hi in one rounding, then the two small terms; without,
+/// num_hi − r·den_hi exactly from halves of r and den_hi (every product of halves exact).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T atan2_remainder(T num_hi, T num_lo, T den_hi, T den_lo, T r) {
+    if constexpr (atan2_fuses_rounded<T>) {
+        return std::fma(-r, den_lo, std::fma(-r, den_hi, num_hi) + num_lo);
+    } else {
+        constexpr int half_bits = std::is_same_v<T, float> ? 12 : 27;
+        const T r_h = clear_low_bits(r, half_bits), r_l = r - r_h;
+        const T q_h = clear_low_bits(den_hi, half_bits), q_l = den_hi - q_h;
+        return ((((num_hi - r_h * q_h) - r_h * q_l) - r_l * q_h) - r_l * q_l) + num_lo - r * den_lo;
+    }
+}
+
+/// atan(r + r_lo) − r for atan2_compensated: r_lo/(1 + r²) + (atan(r) − r), the last by the odd
+/// Taylor series (to r¹⁵ in double, r⁷ in float: truncation below 0.07 ulp); with FMA
+/// (atan2_fuses_rounded) its Horner steps fused.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T atan2_correction(T r, T r_lo) {
+    const T r2 = r * r;
+    if constexpr (std::is_same_v<T, float>) {
+        if constexpr (atan2_fuses_rounded<T>) {
+            const T series = std::fma(r2, std::fma(r2, T(-1.0 / 7), T(1.0 / 5)), T(-1.0 / 3));
+            return std::fma(r_lo, T(1) - r2, r * r2 * series);
+        } else {
+            const T series = T(-1.0 / 3) + r2 * (T(1.0 / 5) + r2 * T(-1.0 / 7));
+            return r_lo * (T(1) - r2) + r * r2 * series;
+        }
+    } else {
+        const T series =
+            -1.0 / 3 +
+            r2 * (1.0 / 5 +
+                  r2 * (-1.0 / 7 +
+                        r2 * (1.0 / 9 + r2 * (-1.0 / 11 + r2 * (1.0 / 13 + r2 * (-1.0 / 15))))));
+        return r_lo * (T(1) - r2) + r * r2 * series;
+    }
+}
+
 /// atan2(y, x) for T = float or double, compensated (see the file comment): within about 0.6 ulp
 /// of T, every choice made by a select (atan2_pick; Vector: written for a loop to be
 /// vectorised). atan2_compensated is this for loops and atan2_compensated_indexed, the same
@@ -146,9 +198,9 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>);
     constexpr auto select = atan2_pick<Vector, T>;
     constexpr bool is_float = std::is_same_v<T, float>;
-    // Split widths: t_k has at most 8 significant bits, so a 8-bit shorter d_hi makes t·d_hi
-    // exact; the quotient and denominator split into halves whose products are exact.
-    constexpr int short_bits = 8, half_bits = is_float ? 12 : 27;
+    // Split width: t_k has at most 8 significant bits, so a 8-bit shorter d_hi makes t·d_hi
+    // exact (the quotient's remainder: atan2_remainder).
+    constexpr int short_bits = 8;
     constexpr TwoPart<T> at1(0x1.92ba37d050272p-3, -0x1.0d3ded0ff4764p-57);
     constexpr TwoPart<T> at2(0x1.91fde7cd0c662p-2, 0x1.1074188054b53p-56);
     constexpr TwoPart<T> at3(0x1.2d84c2961e48cp-1, -0x1.f25420a36e506p-56);
@@ -188,43 +240,31 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     // itself: the selects keep infinite d (where t·d would be NaN) out of the sums.
     const T d_hi = clear_low_bits(d, short_bits), d_lo = d - d_hi;
     const T n_hi = clear_low_bits(n, short_bits), n_lo = n - n_hi;
-    const T num_hi = select(c1, n - t * d_hi, n); // exact (Sterbenz)
+    // exact_fma: a multiply-add whose product is exact (t·d_hi, t·n_hi, t·n_lo; ±1 times a
+    // value below), so the same value fused or not (batch::detail::multiply_add fuses where the
+    // target has FMA; one instruction instead of two).
+    constexpr auto exact_fma = batch::detail::multiply_add<T>;
+    const T num_hi = select(c1, exact_fma(-t, d_hi, n), n); // exact (Sterbenz)
     const T num_lo = select(c1, -(t * d_lo), T(0));
-    const T den_hi = select(c1, d + t * n_hi, d); // d ≥ t·n_hi: the fast two-sum is exact
-    const T den_lo = select(c1, ((d - den_hi) + t * n_hi) + t * n_lo, T(0));
+    const T den_hi = select(c1, exact_fma(t, n_hi, d), d); // d ≥ t·n_hi: fast two-sum exact
+    const T den_lo = select(c1, exact_fma(t, n_lo, exact_fma(t, n_hi, d - den_hi)), T(0));
     // d = 0 (then n = 0) gives r = 0; NaN stays NaN; infinite d gives r = n/∞ = 0, r_lo = 0.
     const T inv = T(1) / select(den_hi == T(0), T(1), den_hi);
     const T r = (num_hi + num_lo) * inv;
-    // rem = (num_hi + num_lo) − r·(den_hi + den_lo), with r·den_hi exact from halves.
-    const T r_h = clear_low_bits(r, half_bits), r_l = r - r_h;
-    const T q_h = clear_low_bits(den_hi, half_bits), q_l = den_hi - q_h;
-    const T rem =
-        ((((num_hi - r_h * q_h) - r_h * q_l) - r_l * q_h) - r_l * q_l) + num_lo - r * den_lo;
+    const T rem = atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r);
     const T r_lo = select(d == std::numeric_limits<T>::infinity(), T(0), rem * inv);
-    const T r2 = r * r;
-    // atan(r + r_lo) = r + r_lo/(1 + r²) + (atan(r) − r), the last by the odd Taylor series
-    // (to r¹⁵ in double, r⁷ in float: truncation below 0.07 ulp).
-    T series;
-    if constexpr (is_float)
-        series = T(-1.0 / 3) + r2 * (T(1.0 / 5) + r2 * T(-1.0 / 7));
-    else
-        series =
-            -1.0 / 3 +
-            r2 * (1.0 / 5 +
-                  r2 * (-1.0 / 7 +
-                        r2 * (1.0 / 9 + r2 * (-1.0 / 11 + r2 * (1.0 / 13 + r2 * (-1.0 / 15))))));
-    const T p = r_lo * (T(1) - r2) + r * r2 * series;
+    const T p = atan2_correction<T>(r, r_lo);
     // atan(n/d) = a_hi + r + (a_lo + p). The octant: base + sa·atan(n/d) with base 0, π/2 or π
     // (two parts) and sa = ±1, summed by two exact fast two-sums, base_hi + sa·a_hi and then
     // + sa·r (|a_hi| ≤ π/4 ≤ base_hi and |r| ≤ 0.102 < |a_hi| unless the partial sum is 0).
     const T base_hi = select(swap, half_pi_.hi, xneg * pi_.hi);
     const T base_lo = select(swap, half_pi_.lo, xneg * pi_.lo);
     const T sa = select(swap, -sx, sx);
-    const T s1 = base_hi + sa * a_hi;
-    const T e1 = (base_hi - s1) + sa * a_hi;
-    const T s2 = s1 + sa * r;
-    const T e2 = (s1 - s2) + sa * r;
-    const T a = s2 + ((e1 + e2) + (base_lo + sa * (a_lo + p)));
+    const T s1 = exact_fma(sa, a_hi, base_hi);
+    const T e1 = exact_fma(sa, a_hi, base_hi - s1);
+    const T s2 = exact_fma(sa, r, s1);
+    const T e2 = exact_fma(sa, r, s1 - s2);
+    const T a = s2 + ((e1 + e2) + exact_fma(sa, a_lo + p, base_lo));
     return with_sign_of(a, y); // a ≥ 0
 }
 
@@ -284,7 +324,7 @@ template<class T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
     static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>);
     constexpr bool is_float = std::is_same_v<T, float>;
-    constexpr int short_bits = 8, half_bits = is_float ? 12 : 27;
+    constexpr int short_bits = 8;
     constexpr TwoPart<T> at1(0x1.92ba37d050272p-3, -0x1.0d3ded0ff4764p-57);
     constexpr TwoPart<T> at2(0x1.91fde7cd0c662p-2, 0x1.1074188054b53p-56);
     constexpr TwoPart<T> at3(0x1.2d84c2961e48cp-1, -0x1.f25420a36e506p-56);
@@ -332,35 +372,23 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
     const T n_hi = clear_low_bits(n, short_bits), n_lo = n - n_hi;
     // For k = 0 (t = 0, d finite) these are n, −0, d and 0: the same sums as the select form's
     // n, 0, d, 0 below.
-    const T num_hi = n - t * d_hi;
+    // As in the select form (exact_fma: the same value fused or not).
+    constexpr auto exact_fma = batch::detail::multiply_add<T>;
+    const T num_hi = exact_fma(-t, d_hi, n);
     const T num_lo = -(t * d_lo);
-    const T den_hi = d + t * n_hi;
-    const T den_lo = ((d - den_hi) + t * n_hi) + t * n_lo;
+    const T den_hi = exact_fma(t, n_hi, d);
+    const T den_lo = exact_fma(t, n_lo, exact_fma(t, n_hi, d - den_hi));
     const T inv = T(1) / (den_hi == T(0) ? T(1) : den_hi);
     const T r = (num_hi + num_lo) * inv;
-    const T r_h = clear_low_bits(r, half_bits), r_l = r - r_h;
-    const T q_h = clear_low_bits(den_hi, half_bits), q_l = den_hi - q_h;
-    const T rem =
-        ((((num_hi - r_h * q_h) - r_h * q_l) - r_l * q_h) - r_l * q_l) + num_lo - r * den_lo;
-    const T r_lo = rem * inv;
-    const T r2 = r * r;
-    T series;
-    if constexpr (is_float)
-        series = T(-1.0 / 3) + r2 * (T(1.0 / 5) + r2 * T(-1.0 / 7));
-    else
-        series =
-            -1.0 / 3 +
-            r2 * (1.0 / 5 +
-                  r2 * (-1.0 / 7 +
-                        r2 * (1.0 / 9 + r2 * (-1.0 / 11 + r2 * (1.0 / 13 + r2 * (-1.0 / 15))))));
-    const T p = r_lo * (T(1) - r2) + r * r2 * series;
+    const T r_lo = atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r) * inv;
+    const T p = atan2_correction<T>(r, r_lo);
     const auto sign_bit = static_cast<int>(std::bit_cast<BitsOf<T>>(x) >> (8 * sizeof(T) - 1));
     const Octant& o = octant[2 * int(swap) + sign_bit];
-    const T s1 = o.hi + o.sa * f.hi;
-    const T e1 = (o.hi - s1) + o.sa * f.hi;
-    const T s2 = s1 + o.sa * r;
-    const T e2 = (s1 - s2) + o.sa * r;
-    const T a = s2 + ((e1 + e2) + (o.lo + o.sa * (f.lo + p)));
+    const T s1 = exact_fma(o.sa, f.hi, o.hi);
+    const T e1 = exact_fma(o.sa, f.hi, o.hi - s1);
+    const T s2 = exact_fma(o.sa, r, s1);
+    const T e2 = exact_fma(o.sa, r, s1 - s2);
+    const T a = s2 + ((e1 + e2) + exact_fma(o.sa, f.lo + p, o.lo));
     return with_sign_of(a, y); // a ≥ 0
 }
 

@@ -148,7 +148,7 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float_selects(float y, float x) {
 /// conversions' atan2 (atan2_double), which rounds every operation on its own.
 template<class T>
 inline constexpr bool atan2_fuses_rounded =
-    std::is_same_v<T, float>&& batch::detail::multiply_add_fuses<T>;
+    std::is_same_v<T, float> ? batch::detail::multiply_add_fuses<T> : false;
 
 /// The remainder (num_hi + num_lo) − r·(den_hi + den_lo) of atan2_compensated's quotient r: with
 /// FMA (atan2_fuses_rounded) num_hi − r·den_hi in one rounding, then the two small terms; without,

@@ -35,9 +35,8 @@ ORIENT_BATCH_ALWAYS_INLINE Quat<T> nlerp_normalized_blend(const Quat<T>& a, cons
     const T s = T(1) - t;
     const T nx = multiply_add(b.x, u, a.x * s), ny = multiply_add(b.y, u, a.y * s),
             nz = multiply_add(b.z, u, a.z * s), nw = multiply_add(b.w, u, a.w * s);
-    const T n2 = multiply_add(nw, nw, multiply_add(nz, nz, multiply_add(ny, ny, nx * nx)));
-    const T r = inverse_sqrt(n2);
-    return Quat<T>::from_xyzw(nx * r, ny * r, nz * r, nw * r);
+    const Quat<T> n = Quat<T>::from_xyzw(nx, ny, nz, nw);
+    return n * inverse_sqrt(fused_squared_norm(n));
 }
 
 /// nlerp(a, b, t, SlerpPath::shortest) for unit a, b without branches. The path is chosen by the
@@ -208,9 +207,7 @@ struct SlerpFastElement {
         const Quat<T> e = Quat<T>::from_xyzw(select(flip, -b.x, b.x), select(flip, -b.y, b.y),
                                              select(flip, -b.z, b.z), select(flip, -b.w, b.w));
         const Quat<T> sum = a + e;
-        const T n2 = multiply_add(
-            sum.w, sum.w,
-            multiply_add(sum.z, sum.z, multiply_add(sum.y, sum.y, sum.x * sum.x))); // in [2, 4]
+        const T n2 = fused_squared_norm(sum); // in [2, 4]
         const T inv = inverse_sqrt(n2);
         const Quat<T> m = sum * inv;
         const T y = multiply_add(n2 * inv, T(0.5), T(-1)); // |sum|/2 − 1

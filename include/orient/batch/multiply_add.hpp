@@ -10,6 +10,7 @@
 // as in the scalar path (std::fma there would be a slow library call).
 #pragma once
 
+#include "../quaternion.hpp"
 #include "../scalar.hpp"
 #include "always_inline.hpp"
 
@@ -35,6 +36,13 @@ ORIENT_BATCH_ALWAYS_INLINE T multiply_add(const T& a, const T& b, const T& c) {
         return std::fma(a, b, c);
     else
         return a * b + c;
+}
+
+/// |q|² summed in the order of orient::squared_norm (x, y, z, w), each step after the first one
+/// multiply_add: the squared norm the batch nlerp and fast slerp normalise with.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T fused_squared_norm(const Quat<T>& q) {
+    return multiply_add(q.w, q.w, multiply_add(q.z, q.z, multiply_add(q.y, q.y, q.x * q.x)));
 }
 
 } // namespace orient::batch::detail

@@ -85,6 +85,35 @@ add_test(NAME install_pkg_config
 set_tests_properties(install_find_package install_add_subdirectory install_pkg_config
     PROPERTIES TIMEOUT 300)
 
+# The batch headers compile free of warnings with optimisation under both compilers, whichever
+# builds the tests: tests/compile/batch_instantiations.cpp compiled to an object (the optimiser's
+# warnings need code generation; not linked) with -Werror at
+# -O2, for baseline x86-64 and for x86-64-v3 (AVX2, FMA) where the target is x86-64. (clang
+# reports, at -O2 and up only, loops it was asked to vectorise and could not; the sanitizer
+# stage builds without optimisation and would not see it.)
+set(ORIENT_WARNING_FLAGS -std=c++20 -Wall -Wextra -Wpedantic -Werror -O2)
+foreach(compiler g++ clang++)
+    find_program(ORIENT_${compiler}_PATH ${compiler})
+    if(NOT ORIENT_${compiler}_PATH)
+        continue()
+    endif()
+    set(targets baseline)
+    if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+        list(APPEND targets x86-64-v3)
+    endif()
+    foreach(target IN LISTS targets)
+        set(march)
+        if(NOT target STREQUAL "baseline")
+            set(march -march=${target})
+        endif()
+        add_test(NAME batch_headers_warning_free_${compiler}_${target}
+            COMMAND ${ORIENT_${compiler}_PATH} ${ORIENT_WARNING_FLAGS} ${march}
+                    -I${PROJECT_SOURCE_DIR}/include -c
+                    ${CMAKE_CURRENT_SOURCE_DIR}/compile/batch_instantiations.cpp
+                    -o ${CMAKE_CURRENT_BINARY_DIR}/batch_instantiations_${compiler}_${target}.o)
+    endforeach()
+endforeach()
+
 if(TARGET orient_cli)
     add_subdirectory(cli)
 endif()

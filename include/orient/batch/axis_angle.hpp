@@ -41,6 +41,8 @@
 #include <cmath>
 #include <limits>
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 namespace detail {
 
@@ -426,3 +428,5 @@ inline void to_rotation_vector(std::type_identity_t<std::span<const Quat<T>>> q,
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

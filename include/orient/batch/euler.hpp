@@ -43,6 +43,8 @@
 #include "select.hpp"
 #include "soa.hpp"
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 
 /// Euler angles as three spans: first[i], second[i], third[i] are element i's angles in the order
@@ -547,3 +549,5 @@ inline void to_quat(std::type_identity_t<EulerAnglesSoA<const T>> angles, const 
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

@@ -24,6 +24,8 @@
 #include "select.hpp"
 #include "soa.hpp"
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 namespace detail {
 
@@ -335,3 +337,5 @@ inline void slerp_fast(std::type_identity_t<QuatSoA<const T>> a,
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

@@ -18,6 +18,20 @@
 /// version the loop for aliasing between the many spans (more than GCC checks at run time).
 /// Precondition of every batch kernel, stated there: an output span either is one of the inputs
 /// exactly (in place, element i read before element i is written) or does not overlap any input.
+/// Around the batch headers' code: clang reports a loop it was asked to vectorise and could not
+/// (-Wpass-failed, on by default) at -O2 and up, and for some kernels it cannot (those over
+/// Quat<T> elements, which it keeps scalar where GCC vectorises them). The loop is correct either
+/// way and a user cannot act on the warning, so the batch headers turn it off for their own code
+/// (push and pop: the user's code keeps it).
+#if defined(__clang__)
+#define ORIENT_BATCH_DIAGNOSTICS_BEGIN                                                             \
+    _Pragma("clang diagnostic push") _Pragma("clang diagnostic ignored \"-Wpass-failed\"")
+#define ORIENT_BATCH_DIAGNOSTICS_END _Pragma("clang diagnostic pop")
+#else
+#define ORIENT_BATCH_DIAGNOSTICS_BEGIN
+#define ORIENT_BATCH_DIAGNOSTICS_END
+#endif
+
 #if defined(__clang__)
 #define ORIENT_BATCH_INDEPENDENT _Pragma("clang loop vectorize(assume_safety)")
 #elif defined(__GNUC__)
@@ -25,6 +39,8 @@
 #else
 #define ORIENT_BATCH_INDEPENDENT
 #endif
+
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
 namespace orient::batch {
 
@@ -145,3 +161,5 @@ inline void run(const parallel& policy, std::size_t n, const Kernel& kernel,
 
 } // namespace detail
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

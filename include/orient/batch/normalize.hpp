@@ -22,6 +22,8 @@
 #include <limits>
 #include <type_traits>
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 namespace detail {
 
@@ -134,3 +136,5 @@ inline void normalize(std::type_identity_t<QuatSoA<const T>> q, const QuatSoA<T>
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

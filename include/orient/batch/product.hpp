@@ -14,6 +14,8 @@
 #include "loop.hpp"
 #include "soa.hpp"
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 
 /// out[i] = a[i] ⊗ b[i].
@@ -101,3 +103,5 @@ inline void multiply(const Quat<T>& a, std::type_identity_t<QuatSoA<const T>> b,
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

@@ -25,6 +25,8 @@
 #include "select.hpp"
 #include "soa.hpp"
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 namespace detail {
 
@@ -176,3 +178,5 @@ inline void to_quat(std::type_identity_t<Mat3SoA<const T>> m, const QuatSoA<T>& 
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

@@ -16,6 +16,8 @@
 #include "loop.hpp"
 #include "soa.hpp"
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 
 /// out[i] = rotate(q, v[i]) for one unit q.
@@ -88,3 +90,5 @@ inline void rotate(std::type_identity_t<QuatSoA<const T>> q,
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

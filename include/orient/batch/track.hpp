@@ -21,6 +21,8 @@
 
 #include <span>
 
+ORIENT_BATCH_DIAGNOSTICS_BEGIN
+
 namespace orient::batch {
 namespace detail {
 
@@ -90,3 +92,5 @@ inline void sample(const RotationTrack<T>& track, std::type_identity_t<std::span
 }
 
 } // namespace orient::batch
+
+ORIENT_BATCH_DIAGNOSTICS_END

@@ -1,0 +1,64 @@
+// Compiled, not run, by the test batch_headers_warning_free_<compiler> (tests/CMakeLists.txt):
+// every batch kernel of orient/batch.hpp instantiated for float and double, so that a build of
+// the headers with optimisation (where clang reports loops it was asked to vectorise and could
+// not, and GCC its -O2-only warnings) is seen to be free of warnings with -Werror.
+#include <orient/batch.hpp>
+
+namespace orient {
+
+template<class T>
+void instantiate_batch_kernels(std::span<const Quat<T>> a, std::span<const Quat<T>> b,
+                               std::span<Quat<T>> o, std::span<const Vec3<T>> v,
+                               std::span<Vec3<T>> vo, std::span<Mat3<T>> m, std::span<const T> t,
+                               batch::QuatSoA<const T> sa, batch::QuatSoA<const T> sb,
+                               batch::QuatSoA<T> so, batch::Vec3SoA<const T> sv,
+                               batch::Vec3SoA<T> svo, batch::Mat3SoA<T> sm,
+                               std::span<std::array<T, 3>> e, std::span<AxisAngle<T>> aa,
+                               const RotationTrack<T>& track, const batch::parallel& p) {
+    batch::multiply<T>(a, b, o, p);
+    batch::multiply<T>(a[0], b, o, p);
+    batch::multiply<T>(a, b[0], o, p);
+    batch::multiply<T>(sa, sb, so, p);
+    batch::multiply<T>(a[0], sb, so, p);
+    batch::rotate<T>(a, v, vo, p);
+    batch::rotate<T>(a[0], v, vo, p);
+    batch::rotate<T>(sa, sv, svo, p);
+    batch::rotate<T>(a[0], sv, svo, p);
+    batch::to_mat3<T>(a, m, p);
+    batch::to_mat3<T>(sa, sm, p);
+    batch::to_quat<T>(std::span<const Mat3<T>>(m), o, p);
+    batch::to_quat<T>(batch::Mat3SoA<const T>(sm), so, p);
+    batch::normalize<T>(a, o, p);
+    batch::normalize<T>(sa, so, p);
+    batch::nlerp<T>(a, b, T(0.3), o, p);
+    batch::nlerp<T>(a, b, t, o, p);
+    batch::nlerp<T>(sa, sb, T(0.3), so, p);
+    batch::slerp_fast<T>(a, b, T(0.3), o, p);
+    batch::slerp_fast<T>(sa, sb, T(0.3), so, p);
+    batch::slerp<T>(a, b, T(0.3), o, p);
+    batch::slerp<T>(a, b, t, o, p);
+    batch::slerp<T>(sa, sb, T(0.3), so, p);
+    batch::slerp_fast<T>(a, b, t, o, p);
+    batch::to_euler<T>(a, seq::zyx, e, {}, default_gimbal_lock_tolerance<T>(), p);
+    batch::to_quat<T>(std::span<const std::array<T, 3>>(e), seq::zxz, o, p);
+    batch::to_axis_angle<T>(a, aa, p);
+    batch::to_quat<T>(std::span<const AxisAngle<T>>(aa), o, p);
+    batch::sample<T>(track, t, o, p);
+}
+
+template void instantiate_batch_kernels<float>(
+    std::span<const Quat<float>>, std::span<const Quat<float>>, std::span<Quat<float>>,
+    std::span<const Vec3<float>>, std::span<Vec3<float>>, std::span<Mat3<float>>,
+    std::span<const float>, batch::QuatSoA<const float>, batch::QuatSoA<const float>,
+    batch::QuatSoA<float>, batch::Vec3SoA<const float>, batch::Vec3SoA<float>,
+    batch::Mat3SoA<float>, std::span<std::array<float, 3>>, std::span<AxisAngle<float>>,
+    const RotationTrack<float>&, const batch::parallel&);
+template void instantiate_batch_kernels<double>(
+    std::span<const Quat<double>>, std::span<const Quat<double>>, std::span<Quat<double>>,
+    std::span<const Vec3<double>>, std::span<Vec3<double>>, std::span<Mat3<double>>,
+    std::span<const double>, batch::QuatSoA<const double>, batch::QuatSoA<const double>,
+    batch::QuatSoA<double>, batch::Vec3SoA<const double>, batch::Vec3SoA<double>,
+    batch::Mat3SoA<double>, std::span<std::array<double, 3>>, std::span<AxisAngle<double>>,
+    const RotationTrack<double>&, const batch::parallel&);
+
+} // namespace orient

@@ -12,7 +12,9 @@
 // - slerp: the scalar slerp element by element (atan2, sin, cos per element: not vectorised),
 //   equal to it bit for bit.
 // Precondition: unit a[i], b[i]. Every array of a call has the same length (invalid_input
-// otherwise); `out` may be `a` or `b` exactly, and must not overlap them otherwise.
+// otherwise); `out` may be `a` or `b` exactly, and must not overlap them otherwise. Large outputs,
+// when not in place, are written with non-temporal stores unless the policy says otherwise
+// (batch::stores, orient/batch/streaming_stores.hpp).
 #pragma once
 
 #include "../interpolate.hpp"
@@ -23,6 +25,7 @@
 #include "multiply_add.hpp"
 #include "select.hpp"
 #include "soa.hpp"
+#include "streaming_stores.hpp"
 
 ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
@@ -100,6 +103,12 @@ interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const
 template<template<class> class Element>
 inline constexpr bool interpolate_in_blocks = true;
 
+/// Whether the structure-of-arrays form of an element type streams a large output by default
+/// (stores::automatic, orient/batch/streaming_stores.hpp): all but the fast slerp in double
+/// (specialised below).
+template<template<class> class Element, class T>
+inline constexpr bool soa_streams_by_default = true;
+
 template<Scalar T, template<class> class Element>
 inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
                             std::span<const Quat<T>> b, std::span<Quat<T>> out,
@@ -110,32 +119,35 @@ inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
     const Quat<T>* pa = a.data();
     const Quat<T>* pb = b.data();
     Quat<T>* po = out.data();
-    run(
-        policy, a.size(),
-        [=](std::size_t begin, std::size_t end) {
-            const Element<T> element(t.values ? T(0) : t.constant);
+    const bool stream = streams_output(policy, out.size_bytes(), writes_in_place(po, pa, pb));
+    const Element<T> element(t.values ? T(0) : t.constant); // once per call
+    run_writing(
+        policy, a.size(), elements_per_thread<Element>, stream,
+        [=](std::size_t first, std::size_t n, Quat<T>* o) {
+            const Quat<T>* fa = pa + first;
+            const Quat<T>* fb = pb + first;
+            const T* ft = t.values ? t.values + first : nullptr;
             if constexpr (blocked_aos<T> && interpolate_in_blocks<Element>) {
                 QuatBlock<T> qa, qb, qo;
-                for_each_block(begin, end, [&](std::size_t first, std::size_t m) {
-                    qa.load(pa + first, m);
-                    qb.load(pb + first, m);
+                for_each_block(0, n, [&](std::size_t b, std::size_t m) {
+                    qa.load(fa + b, m);
+                    qb.load(fb + b, m);
                     interpolate_components<T, Element>(qa.x, qa.y, qa.z, qa.w, qb.x, qb.y, qb.z,
-                                                       qb.w, t.values ? t.values + first : nullptr,
-                                                       element, m, qo.x, qo.y, qo.z, qo.w);
-                    qo.store(po + first, m);
+                                                       qb.w, ft ? ft + b : nullptr, element, m,
+                                                       qo.x, qo.y, qo.z, qo.w);
+                    qo.store(o + b, m);
                 });
-            } else if (t.values) {
-                const T* pt = t.values;
+            } else if (ft) {
                 ORIENT_BATCH_INDEPENDENT
-                for (std::size_t i = begin; i < end; ++i)
-                    po[i] = Element<T>::at(pa[i], pb[i], pt[i]);
+                for (std::size_t i = 0; i < n; ++i)
+                    o[i] = Element<T>::at(fa[i], fb[i], ft[i]);
             } else {
                 ORIENT_BATCH_INDEPENDENT
-                for (std::size_t i = begin; i < end; ++i)
-                    po[i] = element(pa[i], pb[i]);
+                for (std::size_t i = 0; i < n; ++i)
+                    o[i] = element(fa[i], fb[i]);
             }
         },
-        elements_per_thread<Element>);
+        po);
 }
 
 template<Scalar T, template<class> class Element>
@@ -148,17 +160,17 @@ inline void interpolate_soa(std::string_view call, const QuatSoA<const T>& a,
     const T *ax = a.x.data(), *ay = a.y.data(), *az = a.z.data(), *aw = a.w.data();
     const T *bx = b.x.data(), *by = b.y.data(), *bz = b.z.data(), *bw = b.w.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    run(
-        policy, a.size(),
-        [=](std::size_t begin, std::size_t end) {
-            const Element<T> element(t.values ? T(0) : t.constant);
-            const std::size_t i = begin;
+    const bool stream = streams_output(policy, 4 * out.x.size_bytes(), writes_in_place(ox, ax, bx),
+                                       soa_streams_by_default<Element, T>);
+    const Element<T> element(t.values ? T(0) : t.constant); // once per call
+    run_writing(
+        policy, a.size(), elements_per_thread<Element>, stream,
+        [=](std::size_t i, std::size_t n, T* rx, T* ry, T* rz, T* rw) {
             interpolate_components<T, Element>(ax + i, ay + i, az + i, aw + i, bx + i, by + i,
                                                bz + i, bw + i, t.values ? t.values + i : nullptr,
-                                               element, end - begin, ox + i, oy + i, oz + i,
-                                               ow + i);
+                                               element, n, rx, ry, rz, rw);
         },
-        elements_per_thread<Element>);
+        ox, oy, oz, ow);
 }
 
 template<Scalar T>
@@ -238,6 +250,11 @@ template<>
 inline constexpr std::size_t elements_per_thread<SlerpElement> = costly_elements_per_thread;
 template<>
 inline constexpr bool interpolate_in_blocks<SlerpElement> = false;
+/// Measured slower streamed (N = 4,000,000, interleaved runs, ns per element: 3.12 → 3.64; float
+/// 2.13 → 1.61 and the array-of-structures form 6.69 → 5.36 gain): the double kernel is nearly
+/// compute-bound there.
+template<class T>
+inline constexpr bool soa_streams_by_default<SlerpFastElement, T> = !std::is_same_v<T, double>;
 
 } // namespace detail
 

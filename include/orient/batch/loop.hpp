@@ -44,6 +44,23 @@ ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
 namespace orient::batch {
 
+/// How the memory-bound batch kernels (products, rotations, quaternion ⇄ matrix, normalize,
+/// nlerp and slerp) write their output arrays (orient/batch/streaming_stores.hpp). The values
+/// written are the same either way (up to FMA contraction, as for threads: see batch::parallel);
+/// only where they end up differs. Set on the policy:
+/// `batch::parallel().with_output(batch::stores::cached)`.
+enum class stores {
+    /// Non-temporal stores for an output of detail::streaming_threshold_bytes() or more (about
+    /// the size of the cache) that is not written in place; ordinary stores otherwise.
+    automatic,
+    /// Ordinary stores: the output ends up in the cache, as far as it fits (for an output that
+    /// is read again soon).
+    cached,
+    /// Non-temporal stores (straight to memory, not read first) wherever the target has them
+    /// (x86); ordinary stores elsewhere.
+    non_temporal
+};
+
 /// Execution policy of a batch call: `threads` = 1 (the default) runs on the calling thread;
 /// `parallel(n)` splits the elements into up to n contiguous chunks (edges multiples of 64
 /// elements), runs chunk 0 on the calling thread and the others on orient's worker threads, and
@@ -73,13 +90,23 @@ namespace orient::batch {
 /// on large arrays (and, memory-bound, not much even then), and detail::costly_elements_per_thread
 /// (2^12) for those of tens of cycles or more (Euler angles, accurate slerp, axis-angle and
 /// rotation vectors).
+///
+/// `output` says how the memory-bound kernels write their output arrays (batch::stores).
 struct parallel {
     unsigned threads = 1;
     std::size_t min_elements_per_thread = 0;
+    stores output = stores::automatic;
 
     constexpr parallel() = default;
     constexpr explicit parallel(unsigned n, std::size_t min_per_thread = 0)
         : threads(n == 0 ? 1 : n), min_elements_per_thread(min_per_thread) {}
+
+    /// This policy with `output` set to s.
+    constexpr parallel with_output(stores s) const {
+        parallel p = *this;
+        p.output = s;
+        return p;
+    }
 
     /// std::thread::hardware_concurrency() threads (at least 1).
     static parallel all_cores() {

@@ -8,7 +8,9 @@
 // by the scalar `normalize` itself in a second pass that runs only when the first saw one: the
 // result for them is exactly the scalar one (a NaN quaternion for zero or non-finite input).
 // Every array of a call has the same length (invalid_input otherwise); `out` may be `q` exactly
-// (in place), and must not overlap it otherwise.
+// (in place), and must not overlap it otherwise. Large outputs, when not in place, are written
+// with non-temporal stores unless the policy says otherwise (batch::stores,
+// orient/batch/streaming_stores.hpp).
 #pragma once
 
 #include "always_inline.hpp"
@@ -17,6 +19,7 @@
 #include "loop.hpp"
 #include "select.hpp"
 #include "soa.hpp"
+#include "streaming_stores.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -89,28 +92,34 @@ inline void normalize(std::type_identity_t<std::span<const Quat<T>>> q, std::spa
     const detail::SafeSquaredNorm<T> range;
     const Quat<T>* pq = q.data();
     Quat<T>* po = out.data();
-    detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        const T lo = range.lo, hi = range.hi;
-        bool unsafe = false;
-        if constexpr (detail::blocked_aos<T>) {
-            detail::QuatBlock<T> in, r;
-            detail::for_each_block(begin, end, [&](std::size_t b, std::size_t m) {
-                in.load(pq + b, m);
-                unsafe |= detail::normalize_components<T>(in.x, in.y, in.z, in.w, m, lo, hi, r.x,
-                                                          r.y, r.z, r.w);
-                r.store(po + b, m);
-            });
-        } else {
-            detail::FlagOf<T> flag = 0;
-            for (std::size_t i = begin; i < end; ++i)
-                po[i] = detail::normalize_fast(pq[i], lo, hi, flag);
-            unsafe = flag != 0;
-        }
-        if (!unsafe) return;
-        // po[i] still holds q[i] wherever the fast path declined it.
-        for (std::size_t i = begin; i < end; ++i)
-            if (!range.contains(dot(po[i], po[i]))) po[i] = orient::normalize(po[i]);
-    });
+    const bool stream =
+        detail::streams_output(policy, out.size_bytes(), detail::writes_in_place(po, pq));
+    detail::run_writing(
+        policy, q.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t n, Quat<T>* o) {
+            const T lo = range.lo, hi = range.hi;
+            const Quat<T>* fq = pq + first;
+            bool unsafe = false;
+            if constexpr (detail::blocked_aos<T>) {
+                detail::QuatBlock<T> in, r;
+                detail::for_each_block(0, n, [&](std::size_t b, std::size_t m) {
+                    in.load(fq + b, m);
+                    unsafe |= detail::normalize_components<T>(in.x, in.y, in.z, in.w, m, lo, hi,
+                                                              r.x, r.y, r.z, r.w);
+                    r.store(o + b, m);
+                });
+            } else {
+                detail::FlagOf<T> flag = 0;
+                for (std::size_t i = 0; i < n; ++i)
+                    o[i] = detail::normalize_fast(fq[i], lo, hi, flag);
+                unsafe = flag != 0;
+            }
+            if (!unsafe) return;
+            // o[i] still holds q[first + i] wherever the fast path declined it.
+            for (std::size_t i = 0; i < n; ++i)
+                if (!range.contains(dot(o[i], o[i]))) o[i] = orient::normalize(o[i]);
+        },
+        po);
 }
 
 /// out[i] = q[i] / |q[i]|, structure of arrays.
@@ -121,18 +130,22 @@ inline void normalize(std::type_identity_t<QuatSoA<const T>> q, const QuatSoA<T>
     const detail::SafeSquaredNorm<T> range;
     const T *qx = q.x.data(), *qy = q.y.data(), *qz = q.z.data(), *qw = q.w.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        const bool unsafe = detail::normalize_components<T>(
-            qx + begin, qy + begin, qz + begin, qw + begin, end - begin, range.lo, range.hi,
-            ox + begin, oy + begin, oz + begin, ow + begin);
-        if (!unsafe) return;
-        for (std::size_t i = begin; i < end; ++i) {
-            const Quat<T> r = Quat<T>::from_xyzw(ox[i], oy[i], oz[i], ow[i]);
-            if (range.contains(dot(r, r))) continue;
-            const Quat<T> n = orient::normalize(r);
-            ox[i] = n.x, oy[i] = n.y, oz[i] = n.z, ow[i] = n.w;
-        }
-    });
+    const bool stream =
+        detail::streams_output(policy, 4 * out.x.size_bytes(), detail::writes_in_place(ox, qx));
+    detail::run_writing(
+        policy, q.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t f, std::size_t n, T* rx, T* ry, T* rz, T* rw) {
+            const bool unsafe = detail::normalize_components<T>(qx + f, qy + f, qz + f, qw + f, n,
+                                                                range.lo, range.hi, rx, ry, rz, rw);
+            if (!unsafe) return;
+            for (std::size_t i = 0; i < n; ++i) {
+                const Quat<T> r = Quat<T>::from_xyzw(rx[i], ry[i], rz[i], rw[i]);
+                if (range.contains(dot(r, r))) continue;
+                const Quat<T> u = orient::normalize(r);
+                rx[i] = u.x, ry[i] = u.y, rz[i] = u.z, rw[i] = u.w;
+            }
+        },
+        ox, oy, oz, ow);
 }
 
 } // namespace orient::batch

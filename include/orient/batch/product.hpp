@@ -8,11 +8,13 @@
 // Arrays: `std::span` of Quat<T> (array of structures) or QuatSoA<T> (structure of arrays). Every
 // array of a call has the same length (invalid_input otherwise). `out` may be `a` or `b` exactly
 // (in place); it must not overlap them otherwise. The trailing `parallel` policy splits the work
-// over threads (orient/batch/loop.hpp).
+// over threads (orient/batch/loop.hpp) and says how large outputs are written (batch::stores,
+// orient/batch/streaming_stores.hpp).
 #pragma once
 
 #include "loop.hpp"
 #include "soa.hpp"
+#include "streaming_stores.hpp"
 
 ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
@@ -28,11 +30,18 @@ inline void multiply(std::type_identity_t<std::span<const Quat<T>>> a,
     const Quat<T>* pa = a.data();
     const Quat<T>* pb = b.data();
     Quat<T>* po = out.data();
-    detail::run(policy, a.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = pa[i] * pb[i];
-    });
+    const bool stream =
+        detail::streams_output(policy, out.size_bytes(), detail::writes_in_place(po, pa, pb));
+    detail::run_writing(
+        policy, a.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t m, Quat<T>* o) {
+            const Quat<T>* fa = pa + first;
+            const Quat<T>* fb = pb + first;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < m; ++i)
+                o[i] = fa[i] * fb[i];
+        },
+        po);
 }
 
 /// out[i] = a ⊗ b[i] (b[i] first, then the one rotation a).
@@ -43,11 +52,17 @@ inline void multiply(const Quat<T>& a, std::type_identity_t<std::span<const Quat
     const Quat<T> qa = a;
     const Quat<T>* pb = b.data();
     Quat<T>* po = out.data();
-    detail::run(policy, b.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = qa * pb[i];
-    });
+    const bool stream =
+        detail::streams_output(policy, out.size_bytes(), detail::writes_in_place(po, pb));
+    detail::run_writing(
+        policy, b.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t m, Quat<T>* o) {
+            const Quat<T>* fb = pb + first;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < m; ++i)
+                o[i] = qa * fb[i];
+        },
+        po);
 }
 
 /// out[i] = a[i] ⊗ b (the one rotation b first, then a[i]).
@@ -58,11 +73,17 @@ inline void multiply(std::type_identity_t<std::span<const Quat<T>>> a, const Qua
     const Quat<T> qb = b;
     const Quat<T>* pa = a.data();
     Quat<T>* po = out.data();
-    detail::run(policy, a.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = pa[i] * qb;
-    });
+    const bool stream =
+        detail::streams_output(policy, out.size_bytes(), detail::writes_in_place(po, pa));
+    detail::run_writing(
+        policy, a.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t m, Quat<T>* o) {
+            const Quat<T>* fa = pa + first;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < m; ++i)
+                o[i] = fa[i] * qb;
+        },
+        po);
 }
 
 /// out[i] = a[i] ⊗ b[i], structure of arrays.
@@ -75,14 +96,22 @@ inline void multiply(std::type_identity_t<QuatSoA<const T>> a,
     const T *ax = a.x.data(), *ay = a.y.data(), *az = a.z.data(), *aw = a.w.data();
     const T *bx = b.x.data(), *by = b.y.data(), *bz = b.z.data(), *bw = b.w.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    detail::run(policy, a.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Quat<T> p = Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]) *
-                              Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]);
-            ox[i] = p.x, oy[i] = p.y, oz[i] = p.z, ow[i] = p.w;
-        }
-    });
+    const bool stream =
+        detail::streams_output(policy, 4 * out.x.size_bytes(), detail::writes_in_place(ox, ax, bx));
+    detail::run_writing(
+        policy, a.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t f, std::size_t m, T* rx, T* ry, T* rz, T* rw) {
+            // Inputs from element f, so that every array of the loop takes the same index.
+            const T *fax = ax + f, *fay = ay + f, *faz = az + f, *faw = aw + f;
+            const T *fbx = bx + f, *fby = by + f, *fbz = bz + f, *fbw = bw + f;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < m; ++i) {
+                const Quat<T> p = Quat<T>::from_xyzw(fax[i], fay[i], faz[i], faw[i]) *
+                                  Quat<T>::from_xyzw(fbx[i], fby[i], fbz[i], fbw[i]);
+                rx[i] = p.x, ry[i] = p.y, rz[i] = p.z, rw[i] = p.w;
+            }
+        },
+        ox, oy, oz, ow);
 }
 
 /// out[i] = a ⊗ b[i], structure of arrays.
@@ -93,13 +122,19 @@ inline void multiply(const Quat<T>& a, std::type_identity_t<QuatSoA<const T>> b,
     const Quat<T> qa = a;
     const T *bx = b.x.data(), *by = b.y.data(), *bz = b.z.data(), *bw = b.w.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    detail::run(policy, b.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Quat<T> p = qa * Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]);
-            ox[i] = p.x, oy[i] = p.y, oz[i] = p.z, ow[i] = p.w;
-        }
-    });
+    const bool stream =
+        detail::streams_output(policy, 4 * out.x.size_bytes(), detail::writes_in_place(ox, bx));
+    detail::run_writing(
+        policy, b.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t f, std::size_t m, T* rx, T* ry, T* rz, T* rw) {
+            const T *fbx = bx + f, *fby = by + f, *fbz = bz + f, *fbw = bw + f;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < m; ++i) {
+                const Quat<T> p = qa * Quat<T>::from_xyzw(fbx[i], fby[i], fbz[i], fbw[i]);
+                rx[i] = p.x, ry[i] = p.y, rz[i] = p.z, rw[i] = p.w;
+            }
+        },
+        ox, oy, oz, ow);
 }
 
 } // namespace orient::batch

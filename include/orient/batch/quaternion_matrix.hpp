@@ -14,7 +14,8 @@
 //   out).
 // Arrays of structures go through blocks of component arrays (orient/batch/blocks.hpp), so both
 // layouts run the same vectorised loop. Every array of a call has the same length (invalid_input
-// otherwise).
+// otherwise). Large outputs are written with non-temporal stores unless the policy says otherwise
+// (batch::stores, orient/batch/streaming_stores.hpp).
 #pragma once
 
 #include "../convert/quaternion_matrix.hpp"
@@ -24,6 +25,9 @@
 #include "loop.hpp"
 #include "select.hpp"
 #include "soa.hpp"
+#include "streaming_stores.hpp"
+
+#include <tuple>
 
 ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
@@ -93,23 +97,29 @@ inline void to_mat3(std::type_identity_t<std::span<const Quat<T>>> q, std::span<
     detail::check_sizes("to_mat3", q.size(), out.size());
     const Quat<T>* pq = q.data();
     Mat3<T>* po = out.data();
-    detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        if constexpr (detail::blocked_aos<T>) {
-            detail::QuatBlock<T> in;
-            detail::Mat3Block<T> m;
-            std::array<T*, 9> o;
-            for (std::size_t k = 0; k < 9; ++k)
-                o[k] = m.m[k];
-            detail::for_each_block(begin, end, [&](std::size_t b, std::size_t count) {
-                in.load(pq + b, count);
-                detail::to_mat3_components<T>(in.x, in.y, in.z, in.w, count, o);
-                m.store(po + b, count);
-            });
-        } else {
-            for (std::size_t i = begin; i < end; ++i)
-                po[i] = detail::quat_to_matrix(pq[i]);
-        }
-    });
+    // Never in place (matrices from quaternions), and not streamed by default: measured slower
+    // (N = 4,000,000 float: 2.46 → 3.06 ns per element), as for the structure-of-arrays form.
+    const bool stream = detail::streams_output(policy, out.size_bytes(), false, false);
+    detail::run_writing(
+        policy, q.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t n, Mat3<T>* r) {
+            if constexpr (detail::blocked_aos<T>) {
+                detail::QuatBlock<T> in;
+                detail::Mat3Block<T> m;
+                std::array<T*, 9> o;
+                for (std::size_t k = 0; k < 9; ++k)
+                    o[k] = m.m[k];
+                detail::for_each_block(0, n, [&](std::size_t b, std::size_t count) {
+                    in.load(pq + first + b, count);
+                    detail::to_mat3_components<T>(in.x, in.y, in.z, in.w, count, o);
+                    m.store(r + b, count);
+                });
+            } else {
+                for (std::size_t i = 0; i < n; ++i)
+                    r[i] = detail::quat_to_matrix(pq[first + i]);
+            }
+        },
+        po);
 }
 
 /// out[i] = to_mat3(q[i]), structure of arrays.
@@ -121,13 +131,18 @@ inline void to_mat3(std::type_identity_t<QuatSoA<const T>> q, const Mat3SoA<T>& 
     std::array<T*, 9> o;
     for (std::size_t k = 0; k < 9; ++k)
         o[k] = out.m[k].data();
-    detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        std::array<T*, 9> ob;
-        for (std::size_t k = 0; k < 9; ++k)
-            ob[k] = o[k] + begin;
-        detail::to_mat3_components<T>(qx + begin, qy + begin, qz + begin, qw + begin, end - begin,
-                                      ob);
-    });
+    // Not streamed by default: its nine output arrays measured slower streamed (N = 4,000,000
+    // float: 1.36 → 1.47 ns per element).
+    const bool stream = detail::streams_output(policy, 9 * out.m[0].size_bytes(), false, false);
+    const auto kernel = [=](std::size_t f, std::size_t n, auto*... r) {
+        detail::to_mat3_components<T>(qx + f, qy + f, qz + f, qw + f, n, std::array<T*, 9>{r...});
+    };
+    std::apply(
+        [&](auto*... oc) {
+            detail::run_writing(policy, q.size(), detail::cheap_elements_per_thread, stream, kernel,
+                                oc...);
+        },
+        o);
 }
 
 /// out[i] = to_quat(m[i]) within about 1.5 ulp (w ≥ 0). Precondition: rotation matrices.
@@ -137,26 +152,31 @@ inline void to_quat(std::type_identity_t<std::span<const Mat3<T>>> m, std::span<
     detail::check_sizes("to_quat", m.size(), out.size());
     const Mat3<T>* pm = m.data();
     Quat<T>* po = out.data();
-    detail::run(policy, m.size(), [=](std::size_t begin, std::size_t end) {
-        if constexpr (detail::blocked_aos<T>) {
-            detail::Mat3Block<T> in;
-            detail::QuatBlock<T> q;
-            std::array<const T*, 9> a;
-            for (std::size_t k = 0; k < 9; ++k)
-                a[k] = in.m[k];
-            detail::for_each_block(begin, end, [&](std::size_t b, std::size_t count) {
-                in.load(pm + b, count);
-                detail::to_quat_components<T>(a, count, q.x, q.y, q.z, q.w);
-                q.store(po + b, count);
-            });
-        } else {
-            for (std::size_t i = begin; i < end; ++i) {
-                const Mat3<T>& a = pm[i];
-                po[i] = detail::matrix_to_quat(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2),
-                                               a(2, 0), a(2, 1), a(2, 2));
+    // The output is never in place (quaternions from matrices).
+    const bool stream = detail::streams_output(policy, out.size_bytes(), false);
+    detail::run_writing(
+        policy, m.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t n, Quat<T>* r) {
+            if constexpr (detail::blocked_aos<T>) {
+                detail::Mat3Block<T> in;
+                detail::QuatBlock<T> q;
+                std::array<const T*, 9> a;
+                for (std::size_t k = 0; k < 9; ++k)
+                    a[k] = in.m[k];
+                detail::for_each_block(0, n, [&](std::size_t b, std::size_t count) {
+                    in.load(pm + first + b, count);
+                    detail::to_quat_components<T>(a, count, q.x, q.y, q.z, q.w);
+                    q.store(r + b, count);
+                });
+            } else {
+                for (std::size_t i = 0; i < n; ++i) {
+                    const Mat3<T>& a = pm[first + i];
+                    r[i] = detail::matrix_to_quat(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1),
+                                                  a(1, 2), a(2, 0), a(2, 1), a(2, 2));
+                }
             }
-        }
-    });
+        },
+        po);
 }
 
 /// out[i] = to_quat(m[i]) within about 1.5 ulp (w ≥ 0), structure of arrays.
@@ -168,13 +188,20 @@ inline void to_quat(std::type_identity_t<Mat3SoA<const T>> m, const QuatSoA<T>& 
     for (std::size_t k = 0; k < 9; ++k)
         a[k] = m.m[k].data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    detail::run(policy, m.size(), [=](std::size_t begin, std::size_t end) {
-        std::array<const T*, 9> ab;
-        for (std::size_t k = 0; k < 9; ++k)
-            ab[k] = a[k] + begin;
-        detail::to_quat_components<T>(ab, end - begin, ox + begin, oy + begin, oz + begin,
-                                      ow + begin);
-    });
+    // Streamed by default in float only: in double it measured slower (N = 4,000,000, interleaved
+    // runs, ns per element: 3.24 → 4.01; float 2.72 → 1.75; the array-of-structures form gains in
+    // both, double 6.83 → 6.29), nearly compute-bound.
+    const bool stream =
+        detail::streams_output(policy, 4 * out.x.size_bytes(), false, !std::is_same_v<T, double>);
+    detail::run_writing(
+        policy, m.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t f, std::size_t n, T* rx, T* ry, T* rz, T* rw) {
+            std::array<const T*, 9> ab;
+            for (std::size_t k = 0; k < 9; ++k)
+                ab[k] = a[k] + f;
+            detail::to_quat_components<T>(ab, n, rx, ry, rz, rw);
+        },
+        ox, oy, oz, ow);
 }
 
 } // namespace orient::batch

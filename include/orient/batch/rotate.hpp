@@ -9,12 +9,14 @@
 // - Many by many: the scalar rotate's formula v + 2w(u×v) + 2u×(u×v) element by element, equal
 //   to the scalar rotate bit for bit (up to FMA contraction, see orient/batch/product.hpp).
 // Every array of a call has the same length (invalid_input otherwise); `out` may be `v` exactly
-// (in place), and must not overlap it otherwise.
+// (in place), and must not overlap it otherwise. Large outputs are written with non-temporal
+// stores unless the policy says otherwise (batch::stores, orient/batch/streaming_stores.hpp).
 #pragma once
 
 #include "../convert/quaternion_matrix.hpp"
 #include "loop.hpp"
 #include "soa.hpp"
+#include "streaming_stores.hpp"
 
 ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
@@ -28,11 +30,17 @@ inline void rotate(const Quat<T>& q, std::type_identity_t<std::span<const Vec3<T
     const Mat3<T> m = to_mat3(q);
     const Vec3<T>* pv = v.data();
     Vec3<T>* po = out.data();
-    detail::run(policy, v.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = m * pv[i];
-    });
+    const bool stream =
+        detail::streams_output(policy, out.size_bytes(), detail::writes_in_place(po, pv));
+    detail::run_writing(
+        policy, v.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t count, Vec3<T>* o) {
+            const Vec3<T>* fv = pv + first;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < count; ++i)
+                o[i] = m * fv[i];
+        },
+        po);
 }
 
 /// out[i] = rotate(q[i], v[i]).
@@ -45,11 +53,18 @@ inline void rotate(std::type_identity_t<std::span<const Quat<T>>> q,
     const Quat<T>* pq = q.data();
     const Vec3<T>* pv = v.data();
     Vec3<T>* po = out.data();
-    detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i)
-            po[i] = orient::rotate(pq[i], pv[i]);
-    });
+    const bool stream =
+        detail::streams_output(policy, out.size_bytes(), detail::writes_in_place(po, pv));
+    detail::run_writing(
+        policy, q.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t first, std::size_t count, Vec3<T>* o) {
+            const Quat<T>* fq = pq + first;
+            const Vec3<T>* fv = pv + first;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < count; ++i)
+                o[i] = orient::rotate(fq[i], fv[i]);
+        },
+        po);
 }
 
 /// out[i] = rotate(q, v[i]) for one unit q, structure of arrays.
@@ -60,13 +75,20 @@ inline void rotate(const Quat<T>& q, std::type_identity_t<Vec3SoA<const T>> v,
     const Mat3<T> m = to_mat3(q);
     const T *vx = v.x.data(), *vy = v.y.data(), *vz = v.z.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data();
-    detail::run(policy, v.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Vec3<T> r = m * Vec3<T>{vx[i], vy[i], vz[i]};
-            ox[i] = r.x, oy[i] = r.y, oz[i] = r.z;
-        }
-    });
+    const bool stream =
+        detail::streams_output(policy, 3 * out.x.size_bytes(), detail::writes_in_place(ox, vx));
+    detail::run_writing(
+        policy, v.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t f, std::size_t count, T* rx, T* ry, T* rz) {
+            // Inputs from element f, so that every array of the loop takes the same index.
+            const T *fvx = vx + f, *fvy = vy + f, *fvz = vz + f;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < count; ++i) {
+                const Vec3<T> r = m * Vec3<T>{fvx[i], fvy[i], fvz[i]};
+                rx[i] = r.x, ry[i] = r.y, rz[i] = r.z;
+            }
+        },
+        ox, oy, oz);
 }
 
 /// out[i] = rotate(q[i], v[i]), structure of arrays.
@@ -79,14 +101,21 @@ inline void rotate(std::type_identity_t<QuatSoA<const T>> q,
     const T *qx = q.x.data(), *qy = q.y.data(), *qz = q.z.data(), *qw = q.w.data();
     const T *vx = v.x.data(), *vy = v.y.data(), *vz = v.z.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data();
-    detail::run(policy, q.size(), [=](std::size_t begin, std::size_t end) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = begin; i < end; ++i) {
-            const Vec3<T> r = orient::rotate(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]),
-                                             Vec3<T>{vx[i], vy[i], vz[i]});
-            ox[i] = r.x, oy[i] = r.y, oz[i] = r.z;
-        }
-    });
+    const bool stream =
+        detail::streams_output(policy, 3 * out.x.size_bytes(), detail::writes_in_place(ox, vx));
+    detail::run_writing(
+        policy, q.size(), detail::cheap_elements_per_thread, stream,
+        [=](std::size_t f, std::size_t count, T* rx, T* ry, T* rz) {
+            const T *fqx = qx + f, *fqy = qy + f, *fqz = qz + f, *fqw = qw + f;
+            const T *fvx = vx + f, *fvy = vy + f, *fvz = vz + f;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < count; ++i) {
+                const Vec3<T> r = orient::rotate(Quat<T>::from_xyzw(fqx[i], fqy[i], fqz[i], fqw[i]),
+                                                 Vec3<T>{fvx[i], fvy[i], fvz[i]});
+                rx[i] = r.x, ry[i] = r.y, rz[i] = r.z;
+            }
+        },
+        ox, oy, oz);
 }
 
 } // namespace orient::batch

@@ -17,6 +17,11 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace orient::bench {
 
@@ -613,6 +618,43 @@ void stream_ops(std::size_t n) {
             keep(a);
         }
     });
+#if defined(__SSE2__)
+    // The same copy and triad with non-temporal stores (SSE2 movnt*, 16 bytes each; the arrays
+    // are 16-byte aligned, operator new's alignment): no read of the destination's lines first.
+    // The ceiling of the kernels that stream their output (orient/batch/streaming_stores.hpp);
+    // bench_table.py reports it beside STREAM, which stays the goal's reference.
+    add<T>("stream_copy_nt", "stream", n, 2 * qb, [count](auto& st, std::size_t) {
+        std::vector<T> a(count, T(1)), c(count);
+        for ([[maybe_unused]] auto _ : st) {
+            const auto* pa = reinterpret_cast<const __m128i*>(a.data());
+            auto* pc = reinterpret_cast<__m128i*>(c.data());
+            for (std::size_t i = 0; i < count * sizeof(T) / 16; ++i)
+                _mm_stream_si128(pc + i, _mm_loadu_si128(pa + i));
+            _mm_sfence();
+            keep(c);
+        }
+    });
+    add<T>("stream_triad_nt", "stream", n, 3 * qb, [count](auto& st, std::size_t) {
+        std::vector<T> a(count), b(count, T(1)), c(count, T(2));
+        for ([[maybe_unused]] auto _ : st) {
+            T* pa = a.data();
+            const T *pb = b.data(), *pc = c.data();
+            if constexpr (std::is_same_v<T, float>) {
+                const __m128 s = _mm_set1_ps(3.0f);
+                for (std::size_t i = 0; i < count; i += 4)
+                    _mm_stream_ps(pa + i, _mm_add_ps(_mm_loadu_ps(pb + i),
+                                                     _mm_mul_ps(s, _mm_loadu_ps(pc + i))));
+            } else {
+                const __m128d s = _mm_set1_pd(3.0);
+                for (std::size_t i = 0; i < count; i += 2)
+                    _mm_stream_pd(pa + i, _mm_add_pd(_mm_loadu_pd(pb + i),
+                                                     _mm_mul_pd(s, _mm_loadu_pd(pc + i))));
+            }
+            _mm_sfence();
+            keep(a);
+        }
+    });
+#endif
 }
 
 /// Clock calibration: 100,000 dependent integer additions per iteration, one cycle each on every

@@ -14,7 +14,9 @@ Benchmarks are named <op>/<library>/<scalar>/<N>. For every name the fastest rep
      without that fixed cost, which is mostly the latency of the call's last vector iteration,
      a constant), the compute-limit goal (judged on the latter),
      speed-up over orient's scalar loop and of two threads over one, and at N = 4,000,000 the
-     fraction of the measured STREAM bandwidth (the larger of copy and triad, same scalar);
+     fraction of the measured STREAM bandwidth (the larger of copy and triad, same scalar, with
+     ordinary stores: the goal's reference) and of the same with non-temporal stores
+     (stream_*_nt, the ceiling of kernels that stream their output);
   3. the reference measurements (clock, STREAM).
 Usage: bench_table.py speed.json
 """
@@ -71,12 +73,13 @@ def main(path):
     ghz = None
     if ("clock_add_chain", "cpu", "int64", 100000) in per:
         ghz = 1.0 / per[("clock_add_chain", "cpu", "int64", 100000)][0]
-    stream = {}
+    stream, stream_nt = {}, {}
     for scalar in ("float", "double"):
-        bw = [per[k][1] for k in per if k[0].startswith("stream_") and k[2] == scalar
-              and k[3] == 4000000]
-        if bw:
-            stream[scalar] = max(bw)
+        for ref, nt in ((stream, False), (stream_nt, True)):
+            bw = [per[k][1] for k in per if k[0].startswith("stream_") and k[2] == scalar
+                  and k[3] == 4000000 and k[0].endswith("_nt") == nt]
+            if bw:
+                ref[scalar] = max(bw)
 
     ops = []
     for k in per:
@@ -95,6 +98,8 @@ def main(path):
     print(f"Machine: {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs, "
           f"clock {fmt(ghz)} GHz (dependent-add chain); STREAM at 4,000,000 elements: "
           + ", ".join(f"{s} {stream[s] / 1e9:.1f} GB/s" for s in stream)
+          + ("; with non-temporal stores: "
+             + ", ".join(f"{s} {stream_nt[s] / 1e9:.1f} GB/s" for s in stream_nt) if stream_nt else "")
           + f"; load average at start {context.get('load_avg', '?')}")
     print()
     print("Scalar operations (a loop calling each library's function; ratio < 1: orient faster)")
@@ -115,8 +120,8 @@ def main(path):
     print()
     print("| op | scalar | N | layout | ns/elem | cycles/elem | cycles/elem at N = 256 |"
           " cycles/elem, N = 64 → 256 | goal (cycles, float) | × scalar loop | 2 threads × 1 |"
-          " % of STREAM |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          " % of STREAM | % of non-temporal STREAM |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for op, scalar, n in ops:
         if n in (SMALL_N, TINY_N):
             continue
@@ -144,13 +149,15 @@ def main(path):
         judged = next((c for c in (c_marginal, c_small, cycles) if c is not None), None)
         if goal is not None and scalar == "float" and n == 65536:
             goal_txt = f"{goal:g} ({'met' if judged is not None and judged <= 1.5 * goal else 'not met'})"
-        frac = None
+        frac = frac_nt = None
         if n == 4000000 and scalar in stream:
             frac = 100.0 * per[(op, lib, scalar, n)][1] / stream[scalar]
+        if n == 4000000 and scalar in stream_nt:
+            frac_nt = 100.0 * per[(op, lib, scalar, n)][1] / stream_nt[scalar]
         print(f"| {op} | {scalar} | {n} | {lib.replace('orient_', '')} | {fmt(b)} | "
               f"{fmt(cycles)} | {fmt(c_small) if n == 65536 else '–'} | "
               f"{fmt(c_marginal) if n == 65536 else '–'} | {goal_txt} | {fmt(o / b if o else None)} | "
-              f"{fmt(soa / mt if (mt and soa) else None)} | {fmt(frac, 0)} |")
+              f"{fmt(soa / mt if (mt and soa) else None)} | {fmt(frac, 0)} | {fmt(frac_nt, 0)} |")
     print()
     euler = []
     for op in ("quat_to_euler_zyx", "quat_to_euler_zxz"):

@@ -231,6 +231,16 @@ std::vector<std::pair<const char*, std::pair<std::size_t, Kernel<T>>>> kernels()
           [t](I in, O o, P p) { batch::slerp<T>(in.a, in.b, t, o.template aos<Quat<T>>(), p); }}},
         {"slerp SoA",
          {0, [t](I in, O o, P p) { batch::slerp<T>(in.soa_a(), in.soa_b(), t, o.quats(), p); }}},
+        {"slerp SoA per pair",
+         {0,
+          [](I in, O o, P p) {
+              batch::slerp<T>(in.soa_a(), in.soa_b(), std::span<const T>(in.t), o.quats(), p);
+          }}},
+        {"slerp_fast SoA per pair",
+         {0,
+          [](I in, O o, P p) {
+              batch::slerp_fast<T>(in.soa_a(), in.soa_b(), std::span<const T>(in.t), o.quats(), p);
+          }}},
     };
 }
 

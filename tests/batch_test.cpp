@@ -470,12 +470,14 @@ TYPED_TEST(BatchTest, SlerpEqualsScalar) {
     std::vector<Quat<T>> per(a.size()), one(a.size());
     batch::slerp<T>(a, b, ts, std::span(per));
     batch::slerp<T>(a, b, T(0.25), std::span(one));
-    QuatArrays<T> sa(a), sb(b), sone(a.size());
+    QuatArrays<T> sa(a), sb(b), sone(a.size()), sper(a.size());
     batch::slerp<T>(sa.view(), sb.view(), T(0.25), sone.view());
+    batch::slerp<T>(sa.view(), sb.view(), ts, sper.view());
     for (std::size_t i = 0; i < a.size(); ++i) {
         expect_same(per[i], orient::slerp(a[i], b[i], ts[i]), "slerp", i);
         expect_same(one[i], orient::slerp(a[i], b[i], T(0.25)), "slerp, one t", i);
         expect_same(sone.view()[i], one[i], "slerp SoA", i);
+        expect_same(sper.view()[i], per[i], "slerp SoA, t per pair", i);
     }
 }
 
@@ -491,8 +493,10 @@ TYPED_TEST(BatchTest, SlerpFastWithinFewEpsOfScalarSlerpFast) {
     ts[2] = T(0), ts[3] = T(1), ts[4] = T(0.5);
     std::vector<Quat<T>> per(a.size());
     batch::slerp_fast<T>(a, b, ts, std::span(per));
-    QuatArrays<T> sa(a), sb(b);
+    QuatArrays<T> sa(a), sb(b), sper(a.size());
+    batch::slerp_fast<T>(sa.view(), sb.view(), ts, sper.view());
     for (std::size_t i = 0; i < a.size(); ++i) {
+        expect_same(sper.view()[i], per[i], "slerp_fast SoA, t per pair", i);
         const Quat<T> s = orient::slerp_fast(a[i], b[i], ts[i]);
         // The midpoint is normalised by x·(1/n) instead of x/n, and cos of the half arc derived
         // from it: a few ε apart.

@@ -39,6 +39,8 @@ void instantiate_batch_kernels(std::span<const Quat<T>> a, std::span<const Quat<
     batch::slerp<T>(a, b, t, o, p);
     batch::slerp<T>(sa, sb, T(0.3), so, p);
     batch::slerp_fast<T>(a, b, t, o, p);
+    batch::slerp<T>(sa, sb, t, so, p);
+    batch::slerp_fast<T>(sa, sb, t, so, p);
     batch::to_euler<T>(a, seq::zyx, e, {}, default_gimbal_lock_tolerance<T>(), p);
     batch::to_quat<T>(std::span<const std::array<T, 3>>(e), seq::zxz, o, p);
     batch::to_axis_angle<T>(a, aa, p);

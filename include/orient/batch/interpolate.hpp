@@ -324,6 +324,15 @@ inline void slerp(std::type_identity_t<QuatSoA<const T>> a,
                   const QuatSoA<T>& out, const parallel& policy = parallel()) {
     detail::interpolate_soa<T, detail::SlerpElement>("slerp", a, b, out, {nullptr, t}, 0, policy);
 }
+/// out[i] = slerp(a[i], b[i], t[i]), shortest path, structure of arrays.
+template<Scalar T>
+inline void slerp(std::type_identity_t<QuatSoA<const T>> a,
+                  std::type_identity_t<QuatSoA<const T>> b,
+                  std::type_identity_t<std::span<const T>> t, const QuatSoA<T>& out,
+                  const parallel& policy = parallel()) {
+    detail::interpolate_soa<T, detail::SlerpElement>("slerp", a, b, out, {t.data(), T(0)}, t.size(),
+                                                     policy);
+}
 
 /// out[i] = slerp_fast(a[i], b[i], t): Eberly's trigonometry-free slerp (error bound stated at
 /// orient::slerp_fast), vectorised; within a few ε of the scalar slerp_fast (its midpoint is
@@ -351,6 +360,15 @@ inline void slerp_fast(std::type_identity_t<QuatSoA<const T>> a,
                        const QuatSoA<T>& out, const parallel& policy = parallel()) {
     detail::interpolate_soa<T, detail::SlerpFastElement>("slerp_fast", a, b, out, {nullptr, t}, 0,
                                                          policy);
+}
+/// out[i] = slerp_fast(a[i], b[i], t[i]), structure of arrays.
+template<Scalar T>
+inline void slerp_fast(std::type_identity_t<QuatSoA<const T>> a,
+                       std::type_identity_t<QuatSoA<const T>> b,
+                       std::type_identity_t<std::span<const T>> t, const QuatSoA<T>& out,
+                       const parallel& policy = parallel()) {
+    detail::interpolate_soa<T, detail::SlerpFastElement>("slerp_fast", a, b, out, {t.data(), T(0)},
+                                                         t.size(), policy);
 }
 
 } // namespace orient::batch

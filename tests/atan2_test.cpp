@@ -111,36 +111,52 @@ TYPED_TEST(Atan2, WithinItsBoundOfTheTrueValue) {
               << " pairs; std::atan2 on the same: " << worst_std << " ulp\n";
 }
 
-// The batch kernels' float atan2 (the compensated method in float, at twice atan2_float's vector
-// width): within 0.6 ulp for results above 2^−100 (1.5 ulp below), and the same special
-// values as std::atan2.
-TEST(Atan2CompensatedFloat, WithinItsBoundAndSpecialValues) {
-    const auto inputs = atan2_inputs<float>(orient::test::sweep_count(200000, 64));
-    double worst = 0;
+// The vectorised Euler kernel's float atan2 (atan2_float_two_point, in float): within 0.85 ulp
+// of the true value for results above 2^−100 and 1.5 ulp below, over finite arguments below 2^127
+// (its precondition), with FMA and without, and the same signed zeros as std::atan2.
+TEST(Atan2FloatTwoPoint, WithinItsBoundAndSignedZeros) {
+    auto inputs = atan2_inputs<float>(orient::test::sweep_count(200000, 64));
+    // Its own hard points: n/d at and beside 1/2 (the switching point: r = ±1/2 or −1/3) and
+    // ratios whose results sit just above a power of two (0.25, 0.5: an ulp halves below them).
+    std::mt19937_64 rng(20261222);
+    for (const double p : {0.5, 0.25534192122103627, 0.54630248984379051})
+        for (int j = 0; j < 64; ++j) {
+            const float d = random_value<float>(rng, -20, 20);
+            float n = static_cast<float>(std::abs(d) * p);
+            for (int step = 0; step < j % 8; ++step)
+                n = std::nextafter(n, (j & 8) ? 0.0f : 10.0f);
+            const float sy = (j & 16) ? -1.0f : 1.0f, sx = (j & 32) ? -1.0f : 1.0f;
+            inputs.emplace_back(sy * n, sx * std::abs(d));
+            inputs.emplace_back(sy * std::abs(d), sx * n);
+        }
+    double worst = 0, worst_small = 0;
+    std::size_t counted = 0, small = 0;
     for (const auto& [y, x] : inputs) {
+        if (!(std::max(std::abs(x), std::abs(y)) < 0x1p+127f)) continue;
         using boost::multiprecision::atan2;
         const Ref exact = atan2(Ref(y), Ref(x));
-        const float got = orient::detail::atan2_compensated(y, x);
+        const float got = orient::detail::atan2_float_two_point(y, x);
         const double e = ulps_from(got, exact);
-        // Results below 2^−100, whose correction term is subnormal, round twice: within 1.5 ulp (of
-        // 2^−149 below 2^−126).
-        const bool subnormal = std::abs(got) < 0x1p-100f;
-        ASSERT_LE(e, subnormal ? 1.5 : 0.6) << "atan2(" << y << ", " << x << ") = " << got;
-        if (!subnormal) worst = std::max(worst, e);
+        const bool compensated = std::abs(got) > 0x1p-100f;
+        ASSERT_LE(e, compensated ? 0.85 : 1.5)
+            << "atan2(" << std::hexfloat << y << ", " << x << ") = " << got;
+        (compensated ? worst : worst_small) = std::max(compensated ? worst : worst_small, e);
+        ++(compensated ? counted : small);
     }
-    std::cout << "[ measured ] orient atan2_compensated (float, results above 2^-100): worst "
-              << worst << " ulp over " << inputs.size() << " pairs\n";
-    using L = std::numeric_limits<float>;
-    const float specials[] = {
-        0.0f,     -0.0f,     1.0f,          -1.0f,         L::denorm_min(), -L::denorm_min(),
-        L::max(), -L::max(), L::infinity(), -L::infinity()};
-    for (float y : specials)
-        for (float x : specials) {
-            if (std::isinf(x) && std::isinf(y)) continue;
-            if (x != 0 && y != 0 && !std::isinf(x) && !std::isinf(y)) continue;
-            const float got = orient::detail::atan2_compensated(y, x), want = std::atan2(y, x);
+    EXPECT_GT(counted, inputs.size() / 2);
+    EXPECT_GT(small, 100u);
+    std::cout << "[ measured ] orient atan2_float_two_point: worst " << worst << " ulp over "
+              << counted << " pairs; " << worst_small << " ulp over " << small
+              << " with results below 2^-100\n";
+    for (const float y : {0.0f, -0.0f})
+        for (const float x : {0.0f, -0.0f, 1.0f, -1.0f, 0x1p-149f, -0x1p+126f}) {
+            const float got = orient::detail::atan2_float_two_point(y, x), want = std::atan2(y, x);
             EXPECT_EQ(got, want) << "atan2(" << y << ", " << x << ")";
             EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ")";
+            // And with the arguments exchanged: ±π/2, or ±0 and ±π for both zero.
+            const float gx = orient::detail::atan2_float_two_point(x, y), wx = std::atan2(x, y);
+            EXPECT_EQ(gx, wx) << "atan2(" << x << ", " << y << ")";
+            EXPECT_EQ(std::signbit(gx), std::signbit(wx)) << "atan2(" << x << ", " << y << ")";
         }
 }
 

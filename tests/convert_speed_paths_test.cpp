@@ -133,12 +133,6 @@ TEST(Atan2Forms, IndexedFloatIsTheSelectForm) {
                           << " vs " << want;
         EXPECT_TRUE(same_bits(orient::detail::atan2_float<false>(y, x), got));
         EXPECT_TRUE(same_bits(orient::detail::atan2_float<true>(y, x), want));
-        // atan2_compensated<float>: the batch kernels' float atan2, also in its scalar form.
-        const float cgot = orient::detail::atan2_compensated_indexed<float>(y, x);
-        const float cwant = orient::detail::atan2_compensated_selects<float, false>(y, x);
-        if (!same_bits(cgot, cwant) && ++mismatches <= 10)
-            ADD_FAILURE() << "atan2_compensated<float>(" << std::hexfloat << y << ", " << x
-                          << "): " << cgot << " vs " << cwant;
     }
     EXPECT_EQ(mismatches, 0) << "of " << args.size();
 }

@@ -14,9 +14,11 @@
 //   norms, and the lock test on the squared norms (|c+id|² ≤ k²·|a+ib|²). So an element equals
 //   the scalar to_euler within a few ulps (tests/batch_test.cpp measures it), except within
 //   rounding of the lock threshold, where the two may decide the lock differently (both results
-//   are then the same rotation within the lock tolerance). Quaternions whose squared norm lies
-//   outside [2^−500, 2^500] (double) or [2^−60, 2^60] (float), or that are not finite, are
-//   recomputed by the scalar to_euler after the vector loop.
+//   are then the same rotation within the lock tolerance). Its atan2 is the scalar path's for
+//   double (atan2_compensated, 0.53 ulp) and atan2_float_two_point for float (in float, within 0.85
+//   ulp, where the scalar path's evaluates in double and rounds once: 0.5 ulp). Quaternions whose
+//   squared norm lies outside [2^−500, 2^500] (double) or [2^−60, 2^60] (float), or that are not
+//   finite, are recomputed by the scalar to_euler after the vector loop.
 // - to_quat, float and double: a vectorised kernel (no branch in its loop) computing the scalar
 //   to_quat's product (orient::detail::axis_rotation_product: the same products and sums in the
 //   same order) from the half-angles' sin and cos by orient's branch-free sincos
@@ -152,20 +154,38 @@ ORIENT_BATCH_ALWAYS_INLINE std::array<T, 4> euler_components(T qi, T qj, T qk, T
         return {w, qi, qj, qk};
 }
 
+/// The vectorised to_euler's atan2: for double the scalar path's atan2_rounded
+/// (atan2_compensated<double>, within 0.53 ulp); for float atan2_float_two_point, in float itself
+/// (within 0.85 ulp for results above 2^−100: at twice the vector width of the scalar path's
+/// atan2_float, which evaluates in double, and in about two thirds of the operations of
+/// atan2_compensated<float>).
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T euler_atan2(T y, T x) {
+    if constexpr (std::is_same_v<T, float>)
+        return orient::detail::atan2_float_two_point(y, x);
+    else
+        return orient::detail::atan2_compensated<T, true>(y, x);
+}
+
+/// Whether the vectorised to_euler leaves an element to the scalar path, from its squares A, C:
+/// |q|² = A + C outside EulerKernelRange, or NaN.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE bool euler_element_rejected(T A, T C) {
+    const T S = A + C;
+    return !(S >= EulerKernelRange<T>::lo) | !(S <= EulerKernelRange<T>::hi);
+}
+
 /// One element of the vectorised to_euler: the components in the layout's roles (q_i, q_j, q_k
 /// with the permutation sign eps applied to q_k, and w), k2 = k² for the lock threshold k, flip =
 /// −1 when the layout negates the third Tait–Bryan angle. Writes the sequence's three angles
-/// and returns whether q was outside EulerKernelRange (then the outputs are to be recomputed).
+/// and returns euler_element_rejected (then the outputs are to be recomputed).
 template<class T, bool Tait, bool Intrinsic>
 ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T flip, T& out0, T& out1,
                                               T& out2) {
-    // The compensated atan2 in T itself (for double it is the scalar path's atan2_rounded; for
-    // float it runs at twice the vector width of atan2_float, within 0.52 ulp instead of 0.5).
-    constexpr auto atan2_rounded = orient::detail::atan2_compensated<T, true>;
+    constexpr auto atan2_rounded = euler_atan2<T>;
     const auto [a, b, c, d] = euler_components<T, Tait>(qi, qj, qk, w);
     const T A = a * a + b * b, C = c * c + d * d;
-    const T S = A + C;
-    const bool outside = !(S >= EulerKernelRange<T>::lo) | !(S <= EulerKernelRange<T>::hi);
+    const bool rejected = euler_element_rejected(A, C);
     const bool low = C <= k2 * A;
     const bool high = !low & (A <= k2 * C);
     const bool locked = low | high;
@@ -203,7 +223,7 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T fli
     out0 = select(first <= -p, p, first);
     out1 = middle;
     out2 = select(third <= -p, p, third);
-    return outside;
+    return rejected;
 }
 
 /// The squares A = |a + ib|², C = |c + id|² euler_element forms, by the same expressions.
@@ -221,28 +241,27 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element_locked(T qi, T qj, T qk, T w, T k2
 }
 
 /// to_euler of elements [0, n) given as component arrays in the layout's roles (qk not yet
-/// multiplied by eps), into three angle arrays and optional lock flags; elements outside
-/// EulerKernelRange are recomputed by the scalar path.
+/// multiplied by eps), into three angle arrays and optional lock flags; the elements
+/// euler_element_rejected names are recomputed by the scalar path.
 template<class T, bool Tait, bool Intrinsic>
 inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std::size_t n,
                          const orient::detail::EulerLayout& L, T k, T* o0, T* o1, T* o2,
                          bool* locked) {
     const T eps = T(L.eps), flip = (Tait && L.eps < 0) ? T(-1) : T(1), k2 = k * k;
-    int outside = 0;
+    int rejected = 0;
     ORIENT_BATCH_INDEPENDENT
     for (std::size_t e = 0; e < n; ++e)
-        outside |= int(euler_element<T, Tait, Intrinsic>(qi[e], qj[e], qk[e] * eps, qw[e], k2, flip,
-                                                         o0[e], o1[e], o2[e]));
+        rejected |= int(euler_element<T, Tait, Intrinsic>(qi[e], qj[e], qk[e] * eps, qw[e], k2,
+                                                          flip, o0[e], o1[e], o2[e]));
     if (locked)
         for (std::size_t e = 0; e < n; ++e)
             locked[e] = euler_element_locked<T, Tait>(qi[e], qj[e], qk[e] * eps, qw[e], k2);
-    if (!outside) return;
-    // The elements euler_element found outside its range, by the same test on the same squares
-    // (not the whole element again).
+    if (!rejected) return;
+    // The elements euler_element rejected, by the same test on the same squares (not the whole
+    // element again).
     for (std::size_t e = 0; e < n; ++e) {
         const auto [A, C] = euler_squares<T, Tait>(qi[e], qj[e], qk[e] * eps, qw[e]);
-        const T S = A + C;
-        if ((S >= EulerKernelRange<T>::lo) & (S <= EulerKernelRange<T>::hi)) continue;
+        if (!euler_element_rejected(A, C)) continue;
         // Back to (x, y, z, w) for the scalar path.
         T v[3];
         v[L.i] = qi[e], v[L.j] = qj[e], v[L.k] = qk[e];

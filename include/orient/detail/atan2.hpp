@@ -17,13 +17,14 @@
 //   two-part constants, the octant is undone by exact two-sums, and a degree-15 odd polynomial
 //   (Taylor, truncation below 0.07 ulp) gives atan(r). Within 0.53 ulp over the measured inputs
 //   (glibc's atan2: 0.51); faster than glibc's, which it does not call.
-// - atan2_compensated<float>: the same method in float (degree-7 polynomial), for the batch
-//   kernels, where it runs at twice atan2_float's vector width: within 0.52 ulp for results
-//   above 2^−100, 1.5 ulp below (tests/atan2_test.cpp). Where the target has FMA its remainder
-//   and polynomial are fused (atan2_fuses_rounded), which changes their last bits only.
-// Both forms take their multiply-adds with exact products (t_k times a short part, ±1 times a
-// value) as batch::detail::multiply_add: one instruction where the target has FMA, and the same
-// value either way.
+// - atan2_float_two_point: float in float, for the vectorised Euler kernel (at twice
+//   atan2_float's vector width, and shorter): two fixed points (0 and 1, n − d exact by
+//   Sterbenz for n ≥ d/2), a compensated quotient, a fitted degree-11 odd polynomial and the
+//   octant as one exact multiple of π/4 in two parts: within 0.85 ulp for results above 2^−100,
+//   1.5 ulp below (tests/atan2_test.cpp), for finite arguments below 2^127.
+// The forms take their multiply-adds with exact products (t_k times a short part, ±1 times a
+// value, k times π/4's leading part) as batch::detail::multiply_add: one instruction where the
+// target has FMA, and the same value either way.
 // Signed zeros as std::atan2: atan2(±0, +0) = ±0, atan2(±0, −0) = ±π, atan2(±0, x < 0) = ±π.
 // NaN in either argument gives NaN. Infinite arguments (outside every caller's preconditions):
 // atan2(±∞, ±∞) gives NaN, where std::atan2 gives ±π/4 or ±3π/4; one infinite argument gives
@@ -142,62 +143,38 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float_selects(float y, float x) {
     return static_cast<float>(with_sign_of(a, dy));
 }
 
-/// Whether atan2_compensated<T> fuses its remainder and polynomial (atan2_remainder,
-/// atan2_correction), which changes their rounding: only for float, which only the batch kernels
-/// use, and only where batch::detail::multiply_add fuses. The double one is also the scalar
-/// conversions' atan2 (atan2_double), which rounds every operation on its own.
-template<class T>
-inline constexpr bool atan2_fuses_rounded =
-    std::is_same_v<T, float> ? batch::detail::multiply_add_fuses<T> : false;
-
-/// The remainder (num_hi + num_lo) − r·(den_hi + den_lo) of atan2_compensated's quotient r: with
-/// FMA (atan2_fuses_rounded) num_hi − r·den_hi in one rounding, then the two small terms; without,
-/// num_hi − r·den_hi exactly from halves of r and den_hi (every product of halves exact).
+/// The remainder (num_hi + num_lo) − r·(den_hi + den_lo) of a quotient r ≈ num/den (float or
+/// double): num_hi − r·den_hi exactly from halves of r and den_hi (every product of halves
+/// exact), then the two small terms. Rounds each operation on its own (no FMA needed).
 template<class T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_remainder(T num_hi, T num_lo, T den_hi, T den_lo, T r) {
-    if constexpr (atan2_fuses_rounded<T>) {
-        return std::fma(-r, den_lo, std::fma(-r, den_hi, num_hi) + num_lo);
-    } else {
-        constexpr int half_bits = std::is_same_v<T, float> ? 12 : 27;
-        const T r_h = clear_low_bits(r, half_bits), r_l = r - r_h;
-        const T q_h = clear_low_bits(den_hi, half_bits), q_l = den_hi - q_h;
-        return ((((num_hi - r_h * q_h) - r_h * q_l) - r_l * q_h) - r_l * q_l) + num_lo - r * den_lo;
-    }
+    constexpr int half_bits = std::is_same_v<T, float> ? 12 : 27;
+    const T r_h = clear_low_bits(r, half_bits), r_l = r - r_h;
+    const T q_h = clear_low_bits(den_hi, half_bits), q_l = den_hi - q_h;
+    return ((((num_hi - r_h * q_h) - r_h * q_l) - r_l * q_h) - r_l * q_l) + num_lo - r * den_lo;
 }
 
 /// atan(r + r_lo) − r for atan2_compensated: r_lo/(1 + r²) + (atan(r) − r), the last by the odd
-/// Taylor series (to r¹⁵ in double, r⁷ in float: truncation below 0.07 ulp); with FMA
-/// (atan2_fuses_rounded) its Horner steps fused.
-template<class T>
-ORIENT_BATCH_ALWAYS_INLINE T atan2_correction(T r, T r_lo) {
-    const T r2 = r * r;
-    if constexpr (std::is_same_v<T, float>) {
-        if constexpr (atan2_fuses_rounded<T>) {
-            const T series = std::fma(r2, std::fma(r2, T(-1.0 / 7), T(1.0 / 5)), T(-1.0 / 3));
-            return std::fma(r_lo, T(1) - r2, r * r2 * series);
-        } else {
-            const T series = T(-1.0 / 3) + r2 * (T(1.0 / 5) + r2 * T(-1.0 / 7));
-            return r_lo * (T(1) - r2) + r * r2 * series;
-        }
-    } else {
-        const T series =
-            -1.0 / 3 +
-            r2 * (1.0 / 5 +
-                  r2 * (-1.0 / 7 +
-                        r2 * (1.0 / 9 + r2 * (-1.0 / 11 + r2 * (1.0 / 13 + r2 * (-1.0 / 15))))));
-        return r_lo * (T(1) - r2) + r * r2 * series;
-    }
+/// Taylor series to r¹⁵ (truncation below 0.07 ulp).
+ORIENT_BATCH_ALWAYS_INLINE double atan2_correction(double r, double r_lo) {
+    const double r2 = r * r;
+    const double series =
+        -1.0 / 3 +
+        r2 * (1.0 / 5 +
+              r2 * (-1.0 / 7 +
+                    r2 * (1.0 / 9 + r2 * (-1.0 / 11 + r2 * (1.0 / 13 + r2 * (-1.0 / 15))))));
+    return r_lo * (1.0 - r2) + r * r2 * series;
 }
 
-/// atan2(y, x) for T = float or double, compensated (see the file comment): within about 0.6 ulp
-/// of T, every choice made by a select (atan2_pick; Vector: written for a loop to be
-/// vectorised). atan2_compensated is this for loops and atan2_compensated_indexed, the same
-/// value, for scalar code.
+/// atan2(y, x) for double, compensated (see the file comment): within about 0.6 ulp, every
+/// choice made by a select (atan2_pick; Vector: written for a loop to be vectorised).
+/// atan2_compensated is this for loops and atan2_compensated_indexed, the same value, for scalar
+/// code. (T is double: the type is a parameter so that kernels can name it generically.)
 template<class T, bool Vector = false>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
-    static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>);
+    static_assert(std::is_same_v<T, double>, "the float atan2 are atan2_float and "
+                                             "atan2_float_two_point");
     constexpr auto select = atan2_pick<Vector, T>;
-    constexpr bool is_float = std::is_same_v<T, float>;
     // Split width: t_k has at most 8 significant bits, so a 8-bit shorter d_hi makes t·d_hi
     // exact (the quotient's remainder: atan2_remainder).
     constexpr int short_bits = 8;
@@ -218,7 +195,7 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     // wherever the result is. Infinite d is left as it is; d in the top binade (whose 2^−e is
     // subnormal) is brought into [2, 4).
     using L = std::numeric_limits<T>;
-    constexpr T top = is_float ? T(0x1p+127) : T(0x1p+1023), top_scale = L::min();
+    constexpr T top = T(0x1p+1023), top_scale = L::min();
     const T sc =
         select(d0 == L::infinity(), T(1), select(d0 >= top, top_scale, exponent_scale(d0)));
     const T n = select(swap, ax, ay) * sc, d = d0 * sc; // 0 ≤ n ≤ d
@@ -253,7 +230,7 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     const T r = (num_hi + num_lo) * inv;
     const T rem = atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r);
     const T r_lo = select(d == std::numeric_limits<T>::infinity(), T(0), rem * inv);
-    const T p = atan2_correction<T>(r, r_lo);
+    const T p = atan2_correction(r, r_lo);
     // atan(n/d) = a_hi + r + (a_lo + p). The octant: base + sa·atan(n/d) with base 0, π/2 or π
     // (two parts) and sa = ±1, summed by two exact fast two-sums, base_hi + sa·a_hi and then
     // + sa·r (|a_hi| ≤ π/4 ≤ base_hi and |r| ≤ 0.102 < |a_hi| unless the partial sum is 0).
@@ -266,6 +243,71 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     const T e2 = exact_fma(sa, r, s1 - s2);
     const T a = s2 + ((e1 + e2) + exact_fma(sa, a_lo + p, base_lo));
     return with_sign_of(a, y); // a ≥ 0
+}
+
+/// atan2(y, x) for float in float, for the vectorised Euler kernel: within 0.85 ulp for results
+/// above 2^−100, 1.5 ulp below (tests/atan2_test.cpp measures both; glibc's atan2f: 1.5 ulp), at
+/// twice the vector width of atan2_float (which evaluates in double) and with two fixed points
+/// where atan2_compensated has five (that method in float, which this replaced, took the Euler
+/// kernel twice as long). Precondition: |x|, |y| finite and below 2^127 (the top binade, whose
+/// scale would be subnormal); other arguments give an unspecified value, without a trap. Signed
+/// zeros as std::atan2. Where the target has FMA (batch::detail::multiply_add_fuses) the
+/// remainder and the polynomial are fused, which changes their last bits only.
+/// Method: n = min(|x|, |y|), d = max(|x|, |y|), both scaled by the power of two that brings d
+/// into [1, 2) (exactly: the ratio is unchanged); r = n/d for n ≤ d/2, else r = (n − d)/(n + d)
+/// and atan(n/d) = π/4 + atan(r) (−1/3 ≤ r ≤ 1/2; n − d exact by Sterbenz). The quotient is
+/// compensated: n + d as den + den_lo (fast two-sum), r = num·(1/den), its remainder
+/// num − r·(den + den_lo) formed exactly (atan2_remainder) and r_lo = remainder/den; then
+/// atan(r + r_lo) = r + r³·P(r²) + r_lo·(1 − r²), P of degree 5 fitted (Chebyshev) to within
+/// 4.5e-9 relative (0.08 ulp) on |r| ≤ 1/2 with its coefficients in float. The octant and the
+/// π/4 of the reduction make one multiple k·π/4 (k = 0 … 4) in two parts, k·hi exact (hi is π/4
+/// to 22 bits); k·hi + sa·r (sa = ±1) is summed by an exact fast two-sum and the small terms
+/// are added to its error, so the result rounds about once (and is ±(r + small terms) for k = 0,
+/// keeping the relative accuracy of small results).
+ORIENT_BATCH_ALWAYS_INLINE float atan2_float_two_point(float y, float x) {
+    using batch::detail::select;
+    constexpr auto fma = batch::detail::multiply_add<float>;
+    // π/4 = quarter_hi + quarter_lo, quarter_hi with 22 significant bits.
+    constexpr float quarter_hi = 0x1.921fbp-1f;
+    constexpr float quarter_lo = float(0.78539816339744830962 - double(quarter_hi));
+    const float ax = std::fabs(x), ay = std::fabs(y);
+    const bool swap = ay > ax;
+    // Both scaled exactly by the power of two that brings d into [1, 2) (subnormal d too; the
+    // ratio is unchanged): then 1/(n + d) is in (1/4, 1] and the remainder below stays exact
+    // wherever the result is above 2^−100.
+    const float d0 = select(swap, ay, ax), sc = exponent_scale(d0);
+    const float n = select(swap, ax, ay) * sc, d = d0 * sc; // 0 ≤ n ≤ d
+    const bool big = n > 0.5f * d;
+    const float num = n - select(big, d, 0.0f); // exact
+    const float m = select(big, n, 0.0f);
+    const float den = d + m, den_lo = (d - den) + m;         // den + den_lo = d + m exactly
+    const float inv = 1.0f / select(den == 0.0f, 1.0f, den); // d = 0 (then n = 0): r = 0
+    const float r = num * inv;
+    // num − r·(den + den_lo), exactly: fused, or from halves of r and den (atan2_remainder).
+    float rem;
+    if constexpr (batch::detail::multiply_add_fuses<float>)
+        rem = std::fma(-r, den_lo, std::fma(-r, den, num));
+    else
+        rem = atan2_remainder<float>(num, 0.0f, den, den_lo, r);
+    const float r_lo = rem * inv;
+    const float s = r * r;
+    const float poly = fma(fma(fma(fma(fma(0x1.5a2b0ep-5f, s, -0x1.51538ap-4f), s, 0x1.c2d782p-4f),
+                                   s, -0x1.247348p-3f),
+                               s, 0x1.9998f2p-3f),
+                           s, -0x1.555556p-2f);
+    const float tail = fma(r * s, poly, fma(-r_lo, s, r_lo)); // atan(r + r_lo) − r
+    // The octant, as base + sa·atan(n/d): base 0 (x ≥ 0) or π (x < 0, or −0) and sa = the sign
+    // of x when |y| ≤ |x|; base π/2 and sa = −(the sign of x) when |y| > |x|. With atan(n/d) =
+    // kc·π/4 + atan(r): k = base/(π/4) + sa·kc, and the result k·π/4 + sa·atan(r).
+    const float sx = sign_of(x);
+    const float sa = select(swap, -sx, sx);
+    const float k = fma(sa, select(big, 1.0f, 0.0f), select(swap, 2.0f, fma(-2.0f, sx, 2.0f)));
+    const float base = k * quarter_hi; // exact
+    // base + sa·r by a fast two-sum (|base| ≥ π/4 > |r|, or base = 0), products by ±1 exact.
+    const float head = fma(sa, r, base);
+    const float err = fma(sa, r, base - head);
+    const float a = head + (err + fma(sa, tail, k * quarter_lo)); // ≥ 0
+    return with_sign_of(a, y);
 }
 
 // The scalar forms. In scalar code a select is a `c ? a : b`, and GCC compiles those of the
@@ -322,8 +364,8 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float_indexed(float y, float x) {
 /// code).
 template<class T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
-    static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>);
-    constexpr bool is_float = std::is_same_v<T, float>;
+    static_assert(std::is_same_v<T, double>, "the float atan2 are atan2_float and "
+                                             "atan2_float_two_point");
     constexpr int short_bits = 8;
     constexpr TwoPart<T> at1(0x1.92ba37d050272p-3, -0x1.0d3ded0ff4764p-57);
     constexpr TwoPart<T> at2(0x1.91fde7cd0c662p-2, 0x1.1074188054b53p-56);
@@ -348,7 +390,7 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
                                          {pi_.hi, pi_.lo, T(-1)},
                                          {half_pi_.hi, half_pi_.lo, T(-1)},
                                          {half_pi_.hi, half_pi_.lo, T(1)}};
-    constexpr T top = is_float ? T(0x1p+127) : T(0x1p+1023);
+    constexpr T top = T(0x1p+1023);
 
     // min and max of |x|, |y| on their bit patterns (ordered as the values, NaN above ∞), exchanged
     // by a mask: GCC turns `c ? a : b` (floating-point, and integer here too) into a jump.
@@ -381,7 +423,7 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
     const T inv = T(1) / (den_hi == T(0) ? T(1) : den_hi);
     const T r = (num_hi + num_lo) * inv;
     const T r_lo = atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r) * inv;
-    const T p = atan2_correction<T>(r, r_lo);
+    const T p = atan2_correction(r, r_lo);
     const auto sign_bit = static_cast<int>(std::bit_cast<BitsOf<T>>(x) >> (8 * sizeof(T) - 1));
     const Octant& o = octant[2 * int(swap) + sign_bit];
     const T s1 = exact_fma(o.sa, f.hi, o.hi);
@@ -403,11 +445,9 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float(float y, float x) {
         return atan2_float_indexed(y, x);
 }
 
-/// atan2(y, x) for T = float or double, compensated (see the file comment): within about 0.6 ulp
-/// of T. Vector: written for a loop to be vectorised (atan2_compensated_selects); otherwise
-/// atan2_compensated_indexed. The same value either way. atan2_double is the double one; the
-/// float one is the batch kernels' (it runs at twice the vector width of atan2_float, which
-/// evaluates in double).
+/// atan2(y, x) for T = double, compensated (see the file comment): within about 0.6 ulp.
+/// Vector: written for a loop to be vectorised (atan2_compensated_selects); otherwise
+/// atan2_compensated_indexed. The same value either way.
 template<class T, bool Vector = false>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated(T y, T x) {
     if constexpr (Vector)

@@ -319,8 +319,8 @@ to_euler_three_axis(const Quat<T>& q, const EulerSequence& s, const T& lock_tole
         if (lock == EulerLock::none) [[likely]] {
             const Atan2Arguments<T> m = euler_middle_arguments(q, p, L);
             const std::array<T, 4> a =
-                atan2_rounded_lanes<T>({m.y, p.b * p.c - p.a * p.d, p.b * p.c + p.a * p.d, T(0)},
-                                       {m.x, p.a * p.c + p.b * p.d, p.a * p.c - p.b * p.d, T(1)});
+                atan2_rounded_lanes<T>(m.y, p.b * p.c - p.a * p.d, p.b * p.c + p.a * p.d, T(0), //
+                                       m.x, p.a * p.c + p.b * p.d, p.a * p.c - p.b * p.d, T(1));
             t = {half_open(a[1]), euler_middle_from_atan2(a[0], L), half_open(a[2])};
             return euler_result_from_internal(t, s, L, false);
         }

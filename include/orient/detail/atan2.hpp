@@ -45,8 +45,10 @@
 #include <limits>
 #include <type_traits>
 
-#if defined(__SSE__)
-#include <immintrin.h>
+#if defined(__AVX__)
+#include <immintrin.h> // lanes_of
+#elif defined(__SSE__)
+#include <xmmintrin.h> // lanes_of
 #endif
 
 namespace orient::detail {

@@ -157,8 +157,8 @@ ORIENT_BATCH_ALWAYS_INLINE std::array<T, 4> euler_components(T qi, T qj, T qk, T
 /// The vectorised to_euler's atan2: for double the scalar path's atan2_rounded
 /// (atan2_compensated<double>, within 0.53 ulp); for float atan2_float_two_point, in float itself
 /// (within 0.85 ulp for results above 2^−100: at twice the vector width of the scalar path's
-/// atan2_float, which evaluates in double, and in about two thirds of the operations of
-/// atan2_compensated<float>).
+/// atan2_float, which evaluates in double; the kernel took 1.7 times as long with the
+/// compensated method of atan2_compensated in float, five fixed points, 0.52 ulp).
 template<class T>
 ORIENT_BATCH_ALWAYS_INLINE T euler_atan2(T y, T x) {
     if constexpr (std::is_same_v<T, float>)

@@ -254,10 +254,10 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
 /// atan2(y, x) for float in float, for the vectorised Euler kernel: within 0.85 ulp for results
 /// above 2^−100, 1.5 ulp below (tests/atan2_test.cpp measures both; glibc's atan2f: 1.5 ulp), at
 /// twice the vector width of atan2_float (which evaluates in double) and with two fixed points
-/// where atan2_compensated has five (that method in float, which this replaced, took the Euler
-/// kernel twice as long). Precondition: |x|, |y| finite and below 2^127 (the top binade, whose
-/// scale would be subnormal); other arguments give an unspecified value, without a trap. Signed
-/// zeros as std::atan2. Where the target has FMA (batch::detail::multiply_add_fuses) the
+/// where atan2_compensated has five (with that method in float, which this replaced, the Euler
+/// kernel took 1.7 times as long). Precondition: |x|, |y| finite and below 2^127 (the top binade,
+/// whose scale would be subnormal); other arguments give an unspecified value, without a trap.
+/// Signed zeros as std::atan2. Where the target has FMA (batch::detail::multiply_add_fuses) the
 /// remainder and the polynomial are fused, which changes their last bits only.
 /// Method: n = min(|x|, |y|), d = max(|x|, |y|), both scaled by the power of two that brings d
 /// into [1, 2) (exactly: the ratio is unchanged); r = n/d for n ≤ d/2, else r = (n − d)/(n + d)

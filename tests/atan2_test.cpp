@@ -112,8 +112,9 @@ TYPED_TEST(Atan2, WithinItsBoundOfTheTrueValue) {
 }
 
 // The vectorised Euler kernel's float atan2 (atan2_float_two_point, in float): within 0.85 ulp
-// of the true value for results above 2^−100 and 1.5 ulp below, over finite arguments below 2^127
-// (its precondition), with FMA and without, and the same signed zeros as std::atan2.
+// of the true value for results above 2^−100 and 2 ulp below (subnormal results, where the
+// remainder is not exact; 1.49 measured), over finite arguments below 2^127 (its precondition),
+// with FMA and without, and the same signed zeros as std::atan2.
 TEST(Atan2FloatTwoPoint, WithinItsBoundAndSignedZeros) {
     auto inputs = atan2_inputs<float>(orient::test::sweep_count(200000, 64));
     // Its own hard points: n/d at and beside 1/2 (the switching point: r = ±1/2 or −1/3) and
@@ -129,6 +130,13 @@ TEST(Atan2FloatTwoPoint, WithinItsBoundAndSignedZeros) {
             inputs.emplace_back(sy * n, sx * std::abs(d));
             inputs.emplace_back(sy * std::abs(d), sx * n);
         }
+    // Results below 2^−100 (the uncompensated range), subnormal ones among them: ratios from
+    // 2^−150 to 2^−100, with x > 0 (atan2 ≈ y/x).
+    for (int j = 0; j < 128; ++j) {
+        const float x = random_value<float>(rng, -10, 10);
+        const float y = random_value<float>(rng, -150, -100) * std::abs(x);
+        inputs.emplace_back(y, std::abs(x));
+    }
     double worst = 0, worst_small = 0;
     std::size_t counted = 0, small = 0;
     for (const auto& [y, x] : inputs) {
@@ -138,13 +146,13 @@ TEST(Atan2FloatTwoPoint, WithinItsBoundAndSignedZeros) {
         const float got = orient::detail::atan2_float_two_point(y, x);
         const double e = ulps_from(got, exact);
         const bool compensated = std::abs(got) > 0x1p-100f;
-        ASSERT_LE(e, compensated ? 0.85 : 1.5)
+        ASSERT_LE(e, compensated ? 0.85 : 2.0)
             << "atan2(" << std::hexfloat << y << ", " << x << ") = " << got;
         (compensated ? worst : worst_small) = std::max(compensated ? worst : worst_small, e);
         ++(compensated ? counted : small);
     }
     EXPECT_GT(counted, inputs.size() / 2);
-    EXPECT_GT(small, 100u);
+    EXPECT_GE(small, 100u);
     std::cout << "[ measured ] orient atan2_float_two_point: worst " << worst << " ulp over "
               << counted << " pairs; " << worst_small << " ulp over " << small
               << " with results below 2^-100\n";

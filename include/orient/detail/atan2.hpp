@@ -21,7 +21,7 @@
 //   atan2_float's vector width, and shorter): two fixed points (0 and 1, n − d exact by
 //   Sterbenz for n ≥ d/2), a compensated quotient, a fitted degree-11 odd polynomial and the
 //   octant as one exact multiple of π/4 in two parts: within 0.85 ulp for results above 2^−100,
-//   1.5 ulp below (tests/atan2_test.cpp), for finite arguments below 2^127.
+//   2 ulp below (tests/atan2_test.cpp), for finite arguments below 2^127.
 // The forms take their multiply-adds with exact products (t_k times a short part, ±1 times a
 // value, k times π/4's leading part) as batch::detail::multiply_add: one instruction where the
 // target has FMA, and the same value either way.
@@ -252,7 +252,7 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
 }
 
 /// atan2(y, x) for float in float, for the vectorised Euler kernel: within 0.85 ulp for results
-/// above 2^−100, 1.5 ulp below (tests/atan2_test.cpp measures both; glibc's atan2f: 1.5 ulp), at
+/// above 2^−100, 2 ulp below (tests/atan2_test.cpp measures both; glibc's atan2f: 1.5 ulp), at
 /// twice the vector width of atan2_float (which evaluates in double) and with two fixed points
 /// where atan2_compensated has five (with that method in float, which this replaced, the Euler
 /// kernel took 1.7 times as long). Precondition: |x|, |y| finite and below 2^127 (the top binade,

@@ -316,11 +316,15 @@ to_euler_three_axis(const Quat<T>& q, const EulerSequence& s, const T& lock_tole
     if constexpr (batch::detail::angle_kernels_vectorise<T>) {
         // Away from the lock the three atan2 are independent: one vector evaluation
         // (atan2_rounded_lanes; the same values as the three calls below, at the cost of one).
+        // Finite: the lanes skip the selects for infinite arguments. Finite q has safe squares
+        // here (to_euler_any rescales the others), so every argument is finite and far below
+        // 2^1023; q with an infinite component has |ab| or |cd| infinite and is locked, or one
+        // of them NaN, and NaN arguments give NaN either way.
         if (lock == EulerLock::none) [[likely]] {
             const Atan2Arguments<T> m = euler_middle_arguments(q, p, L);
-            const std::array<T, 4> a =
-                atan2_rounded_lanes<T>(m.y, p.b * p.c - p.a * p.d, p.b * p.c + p.a * p.d, T(0), //
-                                       m.x, p.a * p.c + p.b * p.d, p.a * p.c - p.b * p.d, T(1));
+            const std::array<T, 4> a = atan2_rounded_lanes<T, true>(
+                m.y, p.b * p.c - p.a * p.d, p.b * p.c + p.a * p.d, T(0), //
+                m.x, p.a * p.c + p.b * p.d, p.a * p.c - p.b * p.d, T(1));
             t = {half_open(a[1]), euler_middle_from_atan2(a[0], L), half_open(a[2])};
             return euler_result_from_internal(t, s, L, false);
         }

@@ -176,7 +176,10 @@ ORIENT_BATCH_ALWAYS_INLINE double atan2_correction(double r, double r_lo) {
 /// choice made by a select (atan2_pick; Vector: written for a loop to be vectorised).
 /// atan2_compensated is this for loops and atan2_compensated_indexed, the same value, for scalar
 /// code. (T is double: the type is a parameter so that kernels can name it generically.)
-template<class T, bool Vector = false>
+/// Finite: the caller guarantees finite arguments below 2^1023; then the selects that keep an
+/// infinite or top-binade d out of the arithmetic are left out (the same values for those
+/// arguments, as atan2_compensated_indexed computes them).
+template<class T, bool Vector = false, bool Finite = false>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     static_assert(std::is_same_v<T, double>, "the float atan2 are atan2_float and "
                                              "atan2_float_two_point");
@@ -202,8 +205,9 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     // subnormal) is brought into [2, 4).
     using L = std::numeric_limits<T>;
     constexpr T top = T(0x1p+1023), top_scale = L::min();
-    const T sc =
-        select(d0 == L::infinity(), T(1), select(d0 >= top, top_scale, exponent_scale(d0)));
+    const T sc = Finite ? exponent_scale(d0)
+                        : select(d0 == L::infinity(), T(1),
+                                 select(d0 >= top, top_scale, exponent_scale(d0)));
     const T n = select(swap, ax, ay) * sc, d = d0 * sc; // 0 ≤ n ≤ d
     // Switching points between the fixed points t_k, each within [t_k/2, 2·t_(k−1)].
     const bool c1 = n > T(0.1) * d, c2 = n > T(0.3) * d, c3 = n > T(0.535) * d,
@@ -227,15 +231,20 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     // value below), so the same value fused or not (batch::detail::multiply_add fuses where the
     // target has FMA; one instruction instead of two).
     constexpr auto exact_fma = batch::detail::multiply_add<T>;
-    const T num_hi = select(c1, exact_fma(-t, d_hi, n), n); // exact (Sterbenz)
-    const T num_lo = select(c1, -(t * d_lo), T(0));
-    const T den_hi = select(c1, exact_fma(t, n_hi, d), d); // d ≥ t·n_hi: fast two-sum exact
-    const T den_lo = select(c1, exact_fma(t, n_lo, exact_fma(t, n_hi, d - den_hi)), T(0));
+    // (Finite: for k = 0 these are n, −0, d and 0, the same sums as n, 0, d, 0.)
+    const T num_hi0 = exact_fma(-t, d_hi, n); // exact (Sterbenz)
+    const T num_lo0 = -(t * d_lo);
+    const T den_hi0 = exact_fma(t, n_hi, d); // d ≥ t·n_hi: fast two-sum exact
+    const T num_hi = Finite ? num_hi0 : select(c1, num_hi0, n);
+    const T num_lo = Finite ? num_lo0 : select(c1, num_lo0, T(0));
+    const T den_hi = Finite ? den_hi0 : select(c1, den_hi0, d);
+    const T den_lo0 = exact_fma(t, n_lo, exact_fma(t, n_hi, d - den_hi));
+    const T den_lo = Finite ? den_lo0 : select(c1, den_lo0, T(0));
     // d = 0 (then n = 0) gives r = 0; NaN stays NaN; infinite d gives r = n/∞ = 0, r_lo = 0.
     const T inv = T(1) / select(den_hi == T(0), T(1), den_hi);
     const T r = (num_hi + num_lo) * inv;
     const T rem = atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r);
-    const T r_lo = select(d == std::numeric_limits<T>::infinity(), T(0), rem * inv);
+    const T r_lo = Finite ? rem * inv : select(d == L::infinity(), T(0), rem * inv);
     const T p = atan2_correction(r, r_lo);
     // atan(n/d) = a_hi + r + (a_lo + p). The octant: base + sa·atan(n/d) with base 0, π/2 or π
     // (two parts) and sa = ±1, summed by two exact fast two-sums, base_hi + sa·a_hi and then
@@ -512,8 +521,10 @@ ORIENT_BATCH_ALWAYS_INLINE std::array<T, 4> lanes_of(T a, T b, T c, T d) {
 /// four doubles in an AVX register). For scalar code with several independent atan2 (the three
 /// angles of to_euler). The arguments come as scalars, gathered by lanes_of. float and double
 /// only; worth calling where batch::detail::angle_kernels_vectorise<T> (elsewhere the loop runs
-/// the select forms one lane at a time, slower than separate atan2_rounded calls).
-template<class T>
+/// the select forms one lane at a time, slower than separate atan2_rounded calls). Finite (double
+/// only): the caller guarantees finite arguments below 2^1023, and the lanes leave out the selects
+/// for other ones (atan2_compensated_selects); the same values.
+template<class T, bool Finite = false>
 ORIENT_BATCH_ALWAYS_INLINE std::array<T, 4> atan2_rounded_lanes(T y0, T y1, T y2, T y3, T x0, T x1,
                                                                 T x2, T x3) {
     static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>);
@@ -523,7 +534,7 @@ ORIENT_BATCH_ALWAYS_INLINE std::array<T, 4> atan2_rounded_lanes(T y0, T y1, T y2
         if constexpr (std::is_same_v<T, float>)
             r[k] = atan2_float_selects<true>(y[k], x[k]);
         else
-            r[k] = atan2_compensated_selects<double, true>(y[k], x[k]);
+            r[k] = atan2_compensated_selects<double, true, Finite>(y[k], x[k]);
     }
     return r;
 }

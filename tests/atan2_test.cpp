@@ -39,7 +39,7 @@ T atan2_of(T y, T x) {
 /// within half an ulp plus the double's own error; double is compensated (file comment).
 template<class T>
 double ulp_bound() {
-    return std::is_same_v<T, float> ? 0.5 + 1e-6 : 0.6;
+    return std::is_same_v<T, float> ? 0.5 + 1.2e-6 : 0.6;
 }
 
 template<class T>
@@ -166,6 +166,83 @@ TEST(Atan2FloatTwoPoint, WithinItsBoundAndSignedZeros) {
             EXPECT_EQ(gx, wx) << "atan2(" << x << ", " << y << ")";
             EXPECT_EQ(std::signbit(gx), std::signbit(wx)) << "atan2(" << x << ", " << y << ")";
         }
+}
+
+// The first-quadrant forms for to_axis_angle (atan2_nonnegative_compensated and
+// atan2_nonnegative_float_method), with the squares as that conversion has them: y² and x²
+// rounded, or y the rounded square root of a rounded sum of three squares (|v| of a quaternion),
+// over the compensated form's range [2^-459, 2^509] of the larger argument, ratios from 2^-200 to
+// 2^200 and the hard points of atan2_inputs. The compensated form within the bound of
+// atan2_compensated; the float method, unrounded, within 7e-14 relative (its truncation, 6.5e-14,
+// and the roundings of its double arithmetic), and
+// rounded to float within half an ulp plus 1.2e-6.
+TEST(Atan2Nonnegative, WithinTheirBoundsOverTheFirstQuadrant) {
+    struct Case {
+        double y, x, y2, x2;
+    };
+    std::vector<Case> cases;
+    for (const auto& [y, x] : atan2_inputs<double>(orient::test::sweep_count(100000, 64))) {
+        const double ay = std::abs(y), ax = std::abs(x);
+        cases.push_back({ay, ax, ay * ay, ax * ax});
+    }
+    std::mt19937_64 rng(20261222);
+    std::normal_distribution<double> gauss;
+    for (int i = 0; i < orient::test::sweep_count(100000, 64); ++i) {
+        const double scale = std::ldexp(1.0, static_cast<int>(rng() % 400) - 200);
+        const double a = gauss(rng) * scale, b = gauss(rng) * scale, c = gauss(rng) * scale;
+        const double s2 = a * a + b * b + c * c, w = std::abs(gauss(rng));
+        cases.push_back({std::sqrt(s2), w, s2, w * w});
+        cases.push_back({w, std::sqrt(s2), w * w, s2});
+    }
+    for (const double d : {1.0, 0x1p-459, 0x1p+509, 3.0})
+        for (const double n : {0.0, 0x1p-1074, d * 1e-300, d / 3, d}) {
+            cases.push_back({n, d, n * n, d * d});
+            cases.push_back({d, n, d * d, n * n});
+        }
+    double worst = 0, worst_float = 0, worst_relative = 0;
+    std::size_t counted = 0;
+    for (const Case& c : cases) {
+        const double m = std::max(c.y, c.x);
+        if (!(m >= 0x1p-459 && m <= 0x1p+509)) continue;
+        ++counted;
+        using boost::multiprecision::atan2;
+        const Ref exact = atan2(Ref(c.y), Ref(c.x));
+        const double got = orient::detail::atan2_nonnegative_compensated(c.y, c.x, c.y2, c.x2);
+        const double e = ulps_from(got, exact);
+        worst = std::max(worst, e);
+        ASSERT_LE(e, ulp_bound<double>())
+            << std::hexfloat << "atan2(" << c.y << ", " << c.x << ") = " << got;
+        const double f = orient::detail::atan2_nonnegative_float_method(c.y, c.x, c.y2, c.x2);
+        // Relative where the result is well inside double's normal range (far below float's
+        // smallest subnormal, so for its use unrestricted); 0 where the true value is 0.
+        if (exact == 0) {
+            EXPECT_EQ(f, 0.0);
+        }
+        if (exact >= Ref(0x1p-900)) {
+            const double relative = static_cast<double>(abs(Ref(f) - exact) / exact);
+            worst_relative = std::max(worst_relative, relative);
+            ASSERT_LE(relative, 7e-14)
+                << std::hexfloat << "atan2(" << c.y << ", " << c.x << ") = " << f;
+        }
+        // Rounded to float, where the float result is normal (subnormal results round coarsely).
+        if (std::abs(static_cast<float>(exact)) >= std::numeric_limits<float>::min()) {
+            const double ef = ulps_from(static_cast<float>(f), exact);
+            worst_float = std::max(worst_float, ef);
+            ASSERT_LE(ef, ulp_bound<float>()) << "atan2(" << c.y << ", " << c.x << ")";
+        }
+    }
+    EXPECT_GT(counted, cases.size() / 2);
+    // The diagonal and the axes exactly: π/4, 0 and π/2, rounded.
+    for (const double v : {1.0, 0x1p-400, 0x1p+500, 0.1}) {
+        EXPECT_EQ(orient::detail::atan2_nonnegative_compensated(v, v, v * v, v * v),
+                  static_cast<double>(boost::math::constants::pi<Ref>() / 4));
+        EXPECT_EQ(orient::detail::atan2_nonnegative_compensated(0.0, v, 0.0, v * v), 0.0);
+        EXPECT_EQ(orient::detail::atan2_nonnegative_compensated(v, 0.0, v * v, 0.0),
+                  static_cast<double>(boost::math::constants::pi<Ref>() / 2));
+    }
+    std::cout << "[ measured ] atan2_nonnegative_compensated: worst " << worst << " ulp; "
+              << "atan2_nonnegative_float_method: worst relative " << worst_relative
+              << ", rounded to float " << worst_float << " ulp; over " << counted << " pairs\n";
 }
 
 // Signed zeros, infinities against finite values and NaN behave as std::atan2 (IEEE 754); both

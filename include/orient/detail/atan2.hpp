@@ -7,8 +7,8 @@
 // negative (or −0), −a when y is. The five points are chosen by comparisons and selects, not by
 // indexing a table, so a loop over elements has no branch and no gather.
 // - float: atan2_float, evaluated in double (t_k = tan(kπ/16), the odd Taylor polynomial to r¹¹,
-//   truncation below 7e-15) and rounded once to float: within half an ulp plus 1e-7 ulp, i.e.
-//   correctly rounded except near ties (glibc's atan2f errs by up to 1.5 ulp).
+//   truncation below 6.5e-14 relative) and rounded once to float: within half an ulp plus 1.2e-6
+//   ulp, i.e. correctly rounded except near ties (glibc's atan2f errs by up to 1.5 ulp).
 // - double: atan2_double = atan2_compensated<double>: t_k are short binary fractions (51/256,
 //   53/128, 171/256, 1), so t_k·d_hi is exact for d_hi, d with its last 8 significand bits
 //   cleared, and n − t_k·d_hi is exact (Sterbenz: n/(t_k·d) stays within [0.5, 2] by the choice
@@ -113,6 +113,51 @@ struct TwoPart {
         : hi(static_cast<T>(dhi)), lo(static_cast<T>((dhi - double(static_cast<T>(dhi))) + dlo)) {}
 };
 
+/// The reduction of atan2_float's method: the fixed points t_k = tan(kπ/16) and their angles
+/// kπ/16 (k = 0 … 4), and the switching points tan((2k − 1)π/32) between them (k = 1 … 4).
+inline constexpr double float_method_tan[5] = {0.0, 0.19891236737965800691, 0.41421356237309504880,
+                                               0.66817863791929891999, 1.0};
+inline constexpr double float_method_angle[5] = {0.0, 0.19634954084936207740,
+                                                 0.39269908169872415481, 0.58904862254808623221,
+                                                 0.78539816339744830962};
+inline constexpr double float_method_switch[4] = {0.09849140335716425, 0.30334668360734239,
+                                                  0.53451113595079160, 0.82067879082866033};
+
+/// v[c1 + c2 + c3 + c4] for nested comparisons (c4 implies c3, c3 implies c2, c2 implies c1:
+/// the count of switching points passed): a chain of selects where Vector (a loop to be
+/// vectorised: no gather), an index into v otherwise (scalar code: no jump). The same value.
+template<bool Vector, class T>
+ORIENT_BATCH_ALWAYS_INLINE T pick_fixed_point(const T (&v)[5], bool c1, bool c2, bool c3, bool c4) {
+    constexpr auto select = atan2_pick<Vector, T>;
+    if constexpr (Vector)
+        return select(c4, v[4], select(c3, v[3], select(c2, v[2], select(c1, v[1], v[0]))));
+    else
+        return v[int(c1) + int(c2) + int(c3) + int(c4)];
+}
+
+/// atan(n/d) in [0, π/4] for 0 ≤ n ≤ d by atan2_float's method, in double, from the chosen fixed
+/// point t = t_k and its angle kπ/16: r = (n − t·d)/(d + t·n) (|r| ≤ tan(π/32) = 0.0985), atan(r)
+/// by the odd Taylor polynomial to r¹¹ (truncation below 6.5e-14 relative: r¹²/13 at the largest
+/// |r|). The multiply-adds are
+/// batch::detail::multiply_add (fused where the target has FMA). d = 0 (then n = 0) gives 0.
+/// Guarded (arguments may be infinite): for k = 0 (c1 false) the quotient is n/d itself, as
+/// t·∞ would be NaN.
+template<bool Vector, bool Guarded>
+ORIENT_BATCH_ALWAYS_INLINE double atan_float_method(double n, double d, bool c1, double t,
+                                                    double angle) {
+    constexpr auto select = atan2_pick<Vector, double>;
+    constexpr auto fma = batch::detail::multiply_add<double>;
+    const double num0 = fma(-t, d, n), den0 = fma(t, n, d);
+    const double num = Guarded ? select(c1, num0, n) : num0;
+    const double den = Guarded ? select(c1, den0, d) : den0;
+    const double r = num / select(den == 0.0, 1.0, den); // 0/0 → 0 (both zero); NaN stays NaN
+    const double r2 = r * r;
+    const double p =
+        fma(r * r2,
+            fma(r2, fma(r2, fma(r2, fma(r2, -1.0 / 11, 1.0 / 9), -1.0 / 7), 1.0 / 5), -1.0 / 3), r);
+    return angle + p;
+}
+
 /// atan2(y, x) for float, computed in double and rounded once (see the file comment), every
 /// choice made by a select (atan2_pick; Vector: written for a loop to be vectorised). atan2_float
 /// is this for loops and atan2_float_indexed, the same value, for scalar code.
@@ -123,30 +168,49 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float_selects(float y, float x) {
     const double ax = std::fabs(dx), ay = std::fabs(dy);
     const bool swap = ay > ax;
     const double n = select(swap, ax, ay), d = select(swap, ay, ax); // 0 ≤ n ≤ d
-    // k: the multiple of π/16 nearest atan(n/d), from n/d against tan((2k + 1)π/32).
-    const bool c1 = n > 0.09849140335716425 * d, c2 = n > 0.30334668360734239 * d,
-               c3 = n > 0.53451113595079160 * d, c4 = n > 0.82067879082866033 * d;
-    const double t =
-        select(c4, 1.0,
-               select(c3, 0.66817863791929891999,
-                      select(c2, 0.41421356237309504880, select(c1, 0.19891236737965800691, 0.0))));
-    const double c =
-        select(c4, 0.78539816339744830962,
-               select(c3, 0.58904862254808623221,
-                      select(c2, 0.39269908169872415481, select(c1, 0.19634954084936207740, 0.0))));
-    // For k = 0, n and d themselves (t·d would be NaN for infinite d).
-    const double num = select(c1, n - t * d, n), den = select(c1, d + t * n, d);
-    const double r = num / select(den == 0.0, 1.0, den); // 0/0 → 0 (both zero); NaN stays NaN
-    const double r2 = r * r;
-    const double p =
-        r +
-        r * r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9 + r2 * (-1.0 / 11)))));
-    double a = c + p;                                // atan(n/d) in [0, π/4]
-    a = select(swap, 1.57079632679489661923 - a, a); // atan(ay/ax) in [0, π/2]
+    // k: the multiple of π/16 nearest atan(n/d), from n/d against the switching points.
+    const bool c1 = n > float_method_switch[0] * d, c2 = n > float_method_switch[1] * d,
+               c3 = n > float_method_switch[2] * d, c4 = n > float_method_switch[3] * d;
+    const double t = pick_fixed_point<Vector>(float_method_tan, c1, c2, c3, c4);
+    const double c = pick_fixed_point<Vector>(float_method_angle, c1, c2, c3, c4);
+    double a = atan_float_method<Vector, true>(n, d, c1, t, c); // atan(n/d) in [0, π/4]
+    a = select(swap, 1.57079632679489661923 - a, a);            // atan(ay/ax) in [0, π/2]
     // x < 0 or x = −0: π − a, as 0.5·(1 − sx)·π + sx·a with sx = ±1 (exact but for the sum).
     const double sx = sign_of(dx);
     a = (0.5 * (1.0 - sx)) * 3.14159265358979323846 + sx * a;
     return static_cast<float>(with_sign_of(a, dy));
+}
+
+/// atan2(y, x) for y, x ≥ 0 by atan2_float's method, in double and not rounded: for float
+/// results computed in double (to_axis_angle<float> and its batch kernel), within 7e-14 relative
+/// of the true value, so that rounding it to float is correct but within 1.2e-6 ulp of a tie.
+/// y2 and x2 are y² and x² as the caller has them (rounded, or a rounded sum of squares whose
+/// rounded square root is y): the fixed point is chosen from them, so that the choice does not
+/// wait for y and x (in to_axis_angle y is the square root of y2, which takes longer than the
+/// choice); near a switching point either choice is exact enough. Vector: written for a loop to
+/// be vectorised (selects); otherwise indexed tables (no jump). The same value either way.
+/// Precondition: y, x, y2, x2 finite and ≥ 0, x + y > 0.
+template<bool Vector = false>
+ORIENT_BATCH_ALWAYS_INLINE double atan2_nonnegative_float_method(double y, double x, double y2,
+                                                                 double x2) {
+    const bool swap = y > x;
+    const double n = y < x ? y : x, d = x < y ? y : x;           // min and max: no jump
+    const double n2 = y2 < x2 ? y2 : x2, d2 = x2 < y2 ? y2 : x2; // about n², d²
+    const bool c1 = n2 > float_method_switch[0] * float_method_switch[0] * d2,
+               c2 = n2 > float_method_switch[1] * float_method_switch[1] * d2,
+               c3 = n2 > float_method_switch[2] * float_method_switch[2] * d2,
+               c4 = n2 > float_method_switch[3] * float_method_switch[3] * d2;
+    const double t = pick_fixed_point<Vector>(float_method_tan, c1, c2, c3, c4);
+    const double c = pick_fixed_point<Vector>(float_method_angle, c1, c2, c3, c4);
+    const double a = atan_float_method<Vector, false>(n, d, c1, t, c);
+    if constexpr (Vector) {
+        return atan2_pick<true, double>(swap, 1.57079632679489661923 - a, a);
+    } else {
+        // π/2 − a or a, as base + sign·a (the product exact, so fused or not the same value).
+        static constexpr double swap_base[2] = {0.0, 1.57079632679489661923};
+        static constexpr double swap_sign[2] = {1.0, -1.0};
+        return batch::detail::multiply_add(swap_sign[int(swap)], a, swap_base[int(swap)]);
+    }
 }
 
 /// The remainder (num_hi + num_lo) − r·(den_hi + den_lo) of a quotient r ≈ num/den (float or
@@ -160,16 +224,94 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_remainder(T num_hi, T num_lo, T den_hi, T den
     return ((((num_hi - r_h * q_h) - r_h * q_l) - r_l * q_h) - r_l * q_l) + num_lo - r * den_lo;
 }
 
+/// The same remainder fused where the target has FMA (batch::detail::multiply_add_fuses):
+/// num_hi − r·den_hi by one FMA, exact as the halves' form is, so the same value; then the two
+/// small terms in the same order. atan2_remainder elsewhere.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T quotient_remainder(T num_hi, T num_lo, T den_hi, T den_lo, T r) {
+    if constexpr (batch::detail::multiply_add_fuses<T>)
+        return (std::fma(-r, den_hi, num_hi) + num_lo) - r * den_lo;
+    else
+        return atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r);
+}
+
 /// atan(r + r_lo) − r for atan2_compensated: r_lo/(1 + r²) + (atan(r) − r), the last by the odd
-/// Taylor series to r¹⁵ (truncation below 0.07 ulp).
+/// Taylor series to r¹⁵ (truncation below 0.07 ulp), its polynomial in r² evaluated by Estrin's
+/// scheme (pairs, then r⁴ and r⁸: a shorter chain than Horner's) with multiply_add.
 ORIENT_BATCH_ALWAYS_INLINE double atan2_correction(double r, double r_lo) {
-    const double r2 = r * r;
-    const double series =
-        -1.0 / 3 +
-        r2 * (1.0 / 5 +
-              r2 * (-1.0 / 7 +
-                    r2 * (1.0 / 9 + r2 * (-1.0 / 11 + r2 * (1.0 / 13 + r2 * (-1.0 / 15))))));
-    return r_lo * (1.0 - r2) + r * r2 * series;
+    constexpr auto fma = batch::detail::multiply_add<double>;
+    const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    const double low = fma(r4, fma(r2, 1.0 / 9, -1.0 / 7), fma(r2, 1.0 / 5, -1.0 / 3));
+    const double high = fma(r4, -1.0 / 15, fma(r2, 1.0 / 13, -1.0 / 11));
+    const double series = fma(r8, high, low);
+    return fma(r * r2, series, r_lo * (1.0 - r2));
+}
+
+/// The fixed points of atan2_compensated's reduction, k = 0 … 4: t_k (short binary fractions,
+/// at most 8 significant bits) and atan(t_k) in two parts.
+struct CompensatedFixedPoints {
+    static constexpr TwoPart<double> at1{0x1.92ba37d050272p-3, -0x1.0d3ded0ff4764p-57};
+    static constexpr TwoPart<double> at2{0x1.91fde7cd0c662p-2, 0x1.1074188054b53p-56};
+    static constexpr TwoPart<double> at3{0x1.2d84c2961e48cp-1, -0x1.f25420a36e506p-56};
+    static constexpr TwoPart<double> at4{0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55};
+    static constexpr double t[5] = {0.0, 0x1.98p-3 /* 51/256 */, 0x1.a8p-2 /* 53/128 */,
+                                    0x1.56p-1 /* 171/256 */, 1.0};
+    static constexpr double hi[5] = {0.0, at1.hi, at2.hi, at3.hi, at4.hi};
+    static constexpr double lo[5] = {0.0, at1.lo, at2.lo, at3.lo, at4.lo};
+    /// Switching points between them, each within [t_k/2, 2·t_(k−1)] (Sterbenz, below).
+    static constexpr double switch_at[4] = {0.1, 0.3, 0.535, 0.82};
+    static constexpr TwoPart<double> half_pi{0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54};
+    static constexpr TwoPart<double> pi{0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53};
+};
+
+/// The arithmetic of every compensated form: base + sa·atan(n/d) for 0 ≤ n ≤ d, from the fixed
+/// point t = t_k and atan(t_k) = a_hi + a_lo chosen by the caller (c1: k > 0) and the octant's
+/// base = base_hi + base_lo (0, π/2 or π) and sa = ±1.
+/// r + r_lo = (n − t·d)/(d + t·n): with d = d_hi + d_lo and n = n_hi + n_lo (d_hi, n_hi with
+/// their last 8 significand bits cleared, so every t·d_hi, t·d_lo, t·n_hi, t·n_lo is exact),
+/// n − t·d_hi is exact (Sterbenz: n/(t·d) stays within [0.5, 2] by the choice of the switching
+/// points), the numerator and denominator are kept in two exact parts, and the remainder of
+/// the rounded quotient is formed exactly (quotient_remainder); atan(r + r_lo) − r by
+/// atan2_correction; the octant is undone by exact fast two-sums, base_hi + sa·a_hi and then
+/// + sa·r (|a_hi| ≤ π/4 ≤ base_hi and |r| ≤ 0.102 < |a_hi| unless the partial sum is 0), and
+/// the small terms are added last. The multiply-adds with exact products (t times a short
+/// part, ±1 times a value) are batch::detail::multiply_add: one instruction where the target
+/// has FMA, and the same value either way.
+/// Guarded (arguments may be infinite): for k = 0 the quotient is n/d itself and an infinite d
+/// gives r_lo = 0 (t·∞ would be NaN). d should be scaled so that 1/d and the remainder's
+/// products stay normal wherever the result is (the callers scale by a power of two, or
+/// require a range).
+template<bool Vector, bool Guarded>
+ORIENT_BATCH_ALWAYS_INLINE double atan2_compensated_from(double n, double d, bool c1, double t,
+                                                         double a_hi, double a_lo, double base_hi,
+                                                         double base_lo, double sa) {
+    using T = double;
+    constexpr auto select = atan2_pick<Vector, T>;
+    constexpr int short_bits = 8;
+    constexpr auto exact_fma = batch::detail::multiply_add<T>;
+    const T d_hi = clear_low_bits(d, short_bits), d_lo = d - d_hi;
+    const T n_hi = clear_low_bits(n, short_bits), n_lo = n - n_hi;
+    // (Unguarded: for k = 0 these are n, −0, d and 0, the same sums as n, 0, d, 0.)
+    const T num_hi0 = exact_fma(-t, d_hi, n); // exact (Sterbenz)
+    const T num_lo0 = -(t * d_lo);
+    const T den_hi0 = exact_fma(t, n_hi, d); // d ≥ t·n_hi: fast two-sum exact
+    const T num_hi = Guarded ? select(c1, num_hi0, n) : num_hi0;
+    const T num_lo = Guarded ? select(c1, num_lo0, T(0)) : num_lo0;
+    const T den_hi = Guarded ? select(c1, den_hi0, d) : den_hi0;
+    const T den_lo0 = exact_fma(t, n_lo, exact_fma(t, n_hi, d - den_hi));
+    const T den_lo = Guarded ? select(c1, den_lo0, T(0)) : den_lo0;
+    // d = 0 (then n = 0) gives r = 0; NaN stays NaN; infinite d gives r = n/∞ = 0, r_lo = 0.
+    const T inv = T(1) / select(den_hi == T(0), T(1), den_hi);
+    const T r = (num_hi + num_lo) * inv;
+    const T rem = quotient_remainder<T>(num_hi, num_lo, den_hi, den_lo, r);
+    const T r_lo =
+        Guarded ? select(d == std::numeric_limits<T>::infinity(), T(0), rem * inv) : rem * inv;
+    const T p = atan2_correction(r, r_lo);
+    const T s1 = exact_fma(sa, a_hi, base_hi);
+    const T e1 = exact_fma(sa, a_hi, base_hi - s1);
+    const T s2 = exact_fma(sa, r, s1);
+    const T e2 = exact_fma(sa, r, s1 - s2);
+    return s2 + exact_fma(sa, p, (e1 + e2) + exact_fma(sa, a_lo, base_lo));
 }
 
 /// atan2(y, x) for double, compensated (see the file comment): within about 0.6 ulp, every
@@ -183,25 +325,16 @@ template<class T, bool Vector = false, bool Finite = false>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
     static_assert(std::is_same_v<T, double>, "the float atan2 are atan2_float and "
                                              "atan2_float_two_point");
+    using F = CompensatedFixedPoints;
     constexpr auto select = atan2_pick<Vector, T>;
-    // Split width: t_k has at most 8 significant bits, so a 8-bit shorter d_hi makes t·d_hi
-    // exact (the quotient's remainder: atan2_remainder).
-    constexpr int short_bits = 8;
-    constexpr TwoPart<T> at1(0x1.92ba37d050272p-3, -0x1.0d3ded0ff4764p-57);
-    constexpr TwoPart<T> at2(0x1.91fde7cd0c662p-2, 0x1.1074188054b53p-56);
-    constexpr TwoPart<T> at3(0x1.2d84c2961e48cp-1, -0x1.f25420a36e506p-56);
-    constexpr TwoPart<T> at4(0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55);
-    constexpr TwoPart<T> half_pi_(0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54);
-    constexpr TwoPart<T> pi_(0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53);
-
     const T ax = std::fabs(x), ay = std::fabs(y);
     const bool swap = ay > ax;
     const T sx = sign_of(x);             // −1 for x < 0 or x = −0
     const T xneg = T(0.5) * (T(1) - sx); // 1 or 0
     const T d0 = select(swap, ay, ax);
     // Scaled exactly by the power of two that brings d into [1, 2) (the ratio is unchanged):
-    // then 1/d and d + t·n cannot overflow, and the remainder's products below stay normal
-    // wherever the result is. Infinite d is left as it is; d in the top binade (whose 2^−e is
+    // then 1/d and d + t·n cannot overflow, and the remainder's products stay normal wherever
+    // the result is. Infinite d is left as it is; d in the top binade (whose 2^−e is
     // subnormal) is brought into [2, 4).
     using L = std::numeric_limits<T>;
     constexpr T top = T(0x1p+1023), top_scale = L::min();
@@ -209,55 +342,62 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_selects(T y, T x) {
                         : select(d0 == L::infinity(), T(1),
                                  select(d0 >= top, top_scale, exponent_scale(d0)));
     const T n = select(swap, ax, ay) * sc, d = d0 * sc; // 0 ≤ n ≤ d
-    // Switching points between the fixed points t_k, each within [t_k/2, 2·t_(k−1)].
-    const bool c1 = n > T(0.1) * d, c2 = n > T(0.3) * d, c3 = n > T(0.535) * d,
-               c4 = n > T(0.82) * d;
-    const T t = select(
-        c4, T(1),
-        select(c3, T(0x1.56p-1) /* 171/256 */,
-               select(c2, T(0x1.a8p-2) /* 53/128 */, select(c1, T(0x1.98p-3) /* 51/256 */, T(0)))));
-    // atan(t_k) = a_hi + a_lo.
-    const T a_hi =
-        select(c4, at4.hi, select(c3, at3.hi, select(c2, at2.hi, select(c1, at1.hi, T(0)))));
-    const T a_lo =
-        select(c4, at4.lo, select(c3, at3.lo, select(c2, at2.lo, select(c1, at1.lo, T(0)))));
-    // r = num/den as r + r_lo: the numerator and denominator in two parts each, exactly, from
-    // d = d_hi + d_lo and n = n_hi + n_lo (every t·d_hi, t·d_lo, t·n_hi, t·n_lo is exact), then
-    // the remainder of the rounded quotient, exactly. For k = 0 (t = 0) the quotient is n/d
-    // itself: the selects keep infinite d (where t·d would be NaN) out of the sums.
-    const T d_hi = clear_low_bits(d, short_bits), d_lo = d - d_hi;
-    const T n_hi = clear_low_bits(n, short_bits), n_lo = n - n_hi;
-    // exact_fma: a multiply-add whose product is exact (t·d_hi, t·n_hi, t·n_lo; ±1 times a
-    // value below), so the same value fused or not (batch::detail::multiply_add fuses where the
-    // target has FMA; one instruction instead of two).
-    constexpr auto exact_fma = batch::detail::multiply_add<T>;
-    // (Finite: for k = 0 these are n, −0, d and 0, the same sums as n, 0, d, 0.)
-    const T num_hi0 = exact_fma(-t, d_hi, n); // exact (Sterbenz)
-    const T num_lo0 = -(t * d_lo);
-    const T den_hi0 = exact_fma(t, n_hi, d); // d ≥ t·n_hi: fast two-sum exact
-    const T num_hi = Finite ? num_hi0 : select(c1, num_hi0, n);
-    const T num_lo = Finite ? num_lo0 : select(c1, num_lo0, T(0));
-    const T den_hi = Finite ? den_hi0 : select(c1, den_hi0, d);
-    const T den_lo0 = exact_fma(t, n_lo, exact_fma(t, n_hi, d - den_hi));
-    const T den_lo = Finite ? den_lo0 : select(c1, den_lo0, T(0));
-    // d = 0 (then n = 0) gives r = 0; NaN stays NaN; infinite d gives r = n/∞ = 0, r_lo = 0.
-    const T inv = T(1) / select(den_hi == T(0), T(1), den_hi);
-    const T r = (num_hi + num_lo) * inv;
-    const T rem = atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r);
-    const T r_lo = Finite ? rem * inv : select(d == L::infinity(), T(0), rem * inv);
-    const T p = atan2_correction(r, r_lo);
-    // atan(n/d) = a_hi + r + (a_lo + p). The octant: base + sa·atan(n/d) with base 0, π/2 or π
-    // (two parts) and sa = ±1, summed by two exact fast two-sums, base_hi + sa·a_hi and then
-    // + sa·r (|a_hi| ≤ π/4 ≤ base_hi and |r| ≤ 0.102 < |a_hi| unless the partial sum is 0).
-    const T base_hi = select(swap, half_pi_.hi, xneg * pi_.hi);
-    const T base_lo = select(swap, half_pi_.lo, xneg * pi_.lo);
+    const bool c1 = n > T(F::switch_at[0]) * d, c2 = n > T(F::switch_at[1]) * d,
+               c3 = n > T(F::switch_at[2]) * d, c4 = n > T(F::switch_at[3]) * d;
+    const T t = pick_fixed_point<Vector>(F::t, c1, c2, c3, c4);
+    const T a_hi = pick_fixed_point<Vector>(F::hi, c1, c2, c3, c4);
+    const T a_lo = pick_fixed_point<Vector>(F::lo, c1, c2, c3, c4);
+    // The octant: base + sa·atan(n/d), base 0, π/2 or π (two parts) and sa = ±1.
+    const T base_hi = select(swap, F::half_pi.hi, xneg * F::pi.hi);
+    const T base_lo = select(swap, F::half_pi.lo, xneg * F::pi.lo);
     const T sa = select(swap, -sx, sx);
-    const T s1 = exact_fma(sa, a_hi, base_hi);
-    const T e1 = exact_fma(sa, a_hi, base_hi - s1);
-    const T s2 = exact_fma(sa, r, s1);
-    const T e2 = exact_fma(sa, r, s1 - s2);
-    const T a = s2 + ((e1 + e2) + exact_fma(sa, a_lo + p, base_lo));
+    const T a =
+        atan2_compensated_from<Vector, !Finite>(n, d, c1, t, a_hi, a_lo, base_hi, base_lo, sa);
     return with_sign_of(a, y); // a ≥ 0
+}
+
+/// atan2(y, x) for y, x ≥ 0 by atan2_compensated's method (within 0.6 ulp), for callers whose
+/// arguments are in range and non-negative by construction (to_axis_angle<double> and its
+/// batch kernel: |v| and |w| of a quaternion with safe squares): no octant signs and no
+/// scaling. y2 and x2 are y² and x² as the caller has them (rounded, or a rounded sum of
+/// squares whose rounded square root is y; 0 where they underflow): the fixed point is chosen
+/// from them, so that the choice does not wait for y and x (the square root of y2, in
+/// to_axis_angle); near a switching point either choice satisfies the reduction's conditions.
+/// Vector: written for a loop to be vectorised (selects); otherwise indexed tables (no jump).
+/// The same value either way.
+/// Precondition: y, x finite and ≥ 0, max(y, x) in [2^−459, 2^509] (the safe squares of
+/// orient::detail::SafeSquares<double>; the arithmetic is then that of atan2_compensated
+/// without its power-of-two scale); y2 and x2 finite and ≥ 0.
+template<bool Vector = false>
+ORIENT_BATCH_ALWAYS_INLINE double atan2_nonnegative_compensated(double y, double x, double y2,
+                                                                double x2) {
+    using F = CompensatedFixedPoints;
+    const bool swap = y > x;
+    const double n = y < x ? y : x, d = x < y ? y : x;           // min and max: no jump
+    const double n2 = y2 < x2 ? y2 : x2, d2 = x2 < y2 ? y2 : x2; // about n², d²
+    const bool c1 = n2 > F::switch_at[0] * F::switch_at[0] * d2,
+               c2 = n2 > F::switch_at[1] * F::switch_at[1] * d2,
+               c3 = n2 > F::switch_at[2] * F::switch_at[2] * d2,
+               c4 = n2 > F::switch_at[3] * F::switch_at[3] * d2;
+    const double t = pick_fixed_point<Vector>(F::t, c1, c2, c3, c4);
+    const double a_hi = pick_fixed_point<Vector>(F::hi, c1, c2, c3, c4);
+    const double a_lo = pick_fixed_point<Vector>(F::lo, c1, c2, c3, c4);
+    // The octant: a (base 0, sa = 1) or π/2 − a (base π/2, sa = −1).
+    double base_hi, base_lo, sa;
+    if constexpr (Vector) {
+        constexpr auto select = atan2_pick<true, double>;
+        base_hi = select(swap, F::half_pi.hi, 0.0);
+        base_lo = select(swap, F::half_pi.lo, 0.0);
+        sa = select(swap, -1.0, 1.0);
+    } else {
+        struct Octant {
+            double hi, lo, sa;
+        };
+        static constexpr Octant octant[2] = {{0.0, 0.0, 1.0}, {F::half_pi.hi, F::half_pi.lo, -1.0}};
+        const Octant& o = octant[int(swap)];
+        base_hi = o.hi, base_lo = o.lo, sa = o.sa;
+    }
+    return atan2_compensated_from<Vector, false>(n, d, c1, t, a_hi, a_lo, base_hi, base_lo, sa);
 }
 
 /// atan2(y, x) for float in float, for the vectorised Euler kernel: within 0.85 ulp for results
@@ -338,11 +478,6 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float_two_point(float y, float x) {
 
 /// atan2_float_selects, the same value, with the choices made by table lookups (scalar code).
 ORIENT_BATCH_ALWAYS_INLINE float atan2_float_indexed(float y, float x) {
-    // t_k = tan(kπ/16) and kπ/16 (k = 0 … 4), as in atan2_float_selects.
-    static constexpr double fixed_tan[5] = {0.0, 0.19891236737965800691, 0.41421356237309504880,
-                                            0.66817863791929891999, 1.0};
-    static constexpr double fixed_angle[5] = {0.0, 0.19634954084936207740, 0.39269908169872415481,
-                                              0.58904862254808623221, 0.78539816339744830962};
     // The swap's step a → base + sign·a: a itself, or π/2 − a (the same rounding).
     static constexpr double swap_base[2] = {0.0, 1.57079632679489661923};
     static constexpr double swap_sign[2] = {1.0, -1.0};
@@ -358,17 +493,12 @@ ORIENT_BATCH_ALWAYS_INLINE float atan2_float_indexed(float y, float x) {
     // Infinite or NaN d (a NaN argument always lands in d): the select form (t·d would be NaN).
     if (!(d <= double(std::numeric_limits<float>::max()))) [[unlikely]]
         return atan2_float_selects<false>(y, x);
-    const int k = int(n > 0.09849140335716425 * d) + int(n > 0.30334668360734239 * d) +
-                  int(n > 0.53451113595079160 * d) + int(n > 0.82067879082866033 * d);
-    const double t = fixed_tan[k];
+    const bool c1 = n > float_method_switch[0] * d, c2 = n > float_method_switch[1] * d,
+               c3 = n > float_method_switch[2] * d, c4 = n > float_method_switch[3] * d;
+    const double t = pick_fixed_point<false>(float_method_tan, c1, c2, c3, c4);
+    const double c = pick_fixed_point<false>(float_method_angle, c1, c2, c3, c4);
     // For k = 0 (t = 0, d finite) n − t·d is n and d + t·n is d, as the select form takes them.
-    const double num = n - t * d, den = d + t * n;
-    const double r = num / (den == 0.0 ? 1.0 : den);
-    const double r2 = r * r;
-    const double p =
-        r +
-        r * r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9 + r2 * (-1.0 / 11)))));
-    double a = fixed_angle[k] + p;
+    double a = atan_float_method<false, false>(n, d, c1, t, c);
     a = swap_base[int(swap)] + swap_sign[int(swap)] * a;
     const double sx = sign_of(dx);
     a = (0.5 * (1.0 - sx)) * 3.14159265358979323846 + sx * a;
@@ -381,30 +511,15 @@ template<class T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
     static_assert(std::is_same_v<T, double>, "the float atan2 are atan2_float and "
                                              "atan2_float_two_point");
-    constexpr int short_bits = 8;
-    constexpr TwoPart<T> at1(0x1.92ba37d050272p-3, -0x1.0d3ded0ff4764p-57);
-    constexpr TwoPart<T> at2(0x1.91fde7cd0c662p-2, 0x1.1074188054b53p-56);
-    constexpr TwoPart<T> at3(0x1.2d84c2961e48cp-1, -0x1.f25420a36e506p-56);
-    constexpr TwoPart<T> at4(0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55);
-    constexpr TwoPart<T> half_pi_(0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54);
-    constexpr TwoPart<T> pi_(0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53);
-    // The fixed points t_k and atan(t_k) = hi + lo, k = 0 … 4, as in atan2_compensated_selects.
-    struct Fixed {
-        T t, hi, lo;
-    };
-    static constexpr Fixed fixed[5] = {{T(0), T(0), T(0)},
-                                       {T(0x1.98p-3), at1.hi, at1.lo},
-                                       {T(0x1.a8p-2), at2.hi, at2.lo},
-                                       {T(0x1.56p-1), at3.hi, at3.lo},
-                                       {T(1), at4.hi, at4.lo}};
+    using F = CompensatedFixedPoints;
     // The octant's base (0, π/2 or π, two parts) and sign sa, at 2·swap + (x's sign bit).
     struct Octant {
         T hi, lo, sa;
     };
     static constexpr Octant octant[4] = {{T(0), T(0), T(1)},
-                                         {pi_.hi, pi_.lo, T(-1)},
-                                         {half_pi_.hi, half_pi_.lo, T(-1)},
-                                         {half_pi_.hi, half_pi_.lo, T(1)}};
+                                         {F::pi.hi, F::pi.lo, T(-1)},
+                                         {F::half_pi.hi, F::half_pi.lo, T(-1)},
+                                         {F::half_pi.hi, F::half_pi.lo, T(1)}};
     constexpr T top = T(0x1p+1023);
 
     // min and max of |x|, |y| on their bit patterns (ordered as the values, NaN above ∞), exchanged
@@ -421,31 +536,15 @@ ORIENT_BATCH_ALWAYS_INLINE T atan2_compensated_indexed(T y, T x) {
         return atan2_compensated_selects<T, false>(y, x);
     const T sc = exponent_scale(d0);
     const T n = n0 * sc, d = d0 * sc; // 0 ≤ n ≤ d
-    const int k =
-        int(n > T(0.1) * d) + int(n > T(0.3) * d) + int(n > T(0.535) * d) + int(n > T(0.82) * d);
-    const Fixed& f = fixed[k];
-    const T t = f.t;
-    const T d_hi = clear_low_bits(d, short_bits), d_lo = d - d_hi;
-    const T n_hi = clear_low_bits(n, short_bits), n_lo = n - n_hi;
-    // For k = 0 (t = 0, d finite) these are n, −0, d and 0: the same sums as the select form's
-    // n, 0, d, 0 below.
-    // As in the select form (exact_fma: the same value fused or not).
-    constexpr auto exact_fma = batch::detail::multiply_add<T>;
-    const T num_hi = exact_fma(-t, d_hi, n);
-    const T num_lo = -(t * d_lo);
-    const T den_hi = exact_fma(t, n_hi, d);
-    const T den_lo = exact_fma(t, n_lo, exact_fma(t, n_hi, d - den_hi));
-    const T inv = T(1) / (den_hi == T(0) ? T(1) : den_hi);
-    const T r = (num_hi + num_lo) * inv;
-    const T r_lo = atan2_remainder<T>(num_hi, num_lo, den_hi, den_lo, r) * inv;
-    const T p = atan2_correction(r, r_lo);
+    const bool c1 = n > T(F::switch_at[0]) * d, c2 = n > T(F::switch_at[1]) * d,
+               c3 = n > T(F::switch_at[2]) * d, c4 = n > T(F::switch_at[3]) * d;
+    const T t = pick_fixed_point<false>(F::t, c1, c2, c3, c4);
+    const T a_hi = pick_fixed_point<false>(F::hi, c1, c2, c3, c4);
+    const T a_lo = pick_fixed_point<false>(F::lo, c1, c2, c3, c4);
     const auto sign_bit = static_cast<int>(std::bit_cast<BitsOf<T>>(x) >> (8 * sizeof(T) - 1));
     const Octant& o = octant[2 * int(swap) + sign_bit];
-    const T s1 = exact_fma(o.sa, f.hi, o.hi);
-    const T e1 = exact_fma(o.sa, f.hi, o.hi - s1);
-    const T s2 = exact_fma(o.sa, r, s1);
-    const T e2 = exact_fma(o.sa, r, s1 - s2);
-    const T a = s2 + ((e1 + e2) + exact_fma(o.sa, f.lo + p, o.lo));
+    // d finite here: the unguarded arithmetic (for k = 0 the same sums as the select form's).
+    const T a = atan2_compensated_from<false, false>(n, d, c1, t, a_hi, a_lo, o.hi, o.lo, o.sa);
     return with_sign_of(a, y); // a ≥ 0
 }
 

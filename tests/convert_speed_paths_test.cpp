@@ -4,9 +4,10 @@
 //   for scalar code) against atan2_float_selects and atan2_compensated_selects (the select form
 //   the batch kernels vectorise), over random bit patterns, random Gaussian pairs, ratios at and
 //   beside every switching point of both reductions, signed zeros, subnormal, top-binade,
-//   infinite and NaN arguments;
-// - orient/convert/axis_angle.hpp: to_axis_angle for w ≠ 0 (the sign of w folded into the axis
-//   factor) against the canonical-quaternion form it replaces, and q against −q; to_quat(AxisAngle)
+//   infinite and NaN arguments; the first-quadrant forms atan2_nonnegative_compensated and
+//   atan2_nonnegative_float_method, indexed against their select forms;
+// - orient/convert/axis_angle.hpp: to_axis_angle (canonical(q)'s sign folded into the axis
+//   factor, w = ±0 too) against to_axis_angle of canonical(q), and q against −q; to_quat(AxisAngle)
 //   (w = |cos h|, the sign in the sine's factor) against canonical() of (axis·sin h, cos h);
 // - orient/quaternion.hpp: canonical's multiplication by copysign(1, w) against the sign flip by
 //   branches it replaces, signed zeros included;
@@ -137,16 +138,28 @@ TEST(Atan2Forms, IndexedFloatIsTheSelectForm) {
     EXPECT_EQ(mismatches, 0) << "of " << args.size();
 }
 
-/// to_axis_angle as it was computed from canonical(q) for every q (the general path, kept for
-/// w = 0 and non-built-in scalars). Precondition: q in the range of safe squares.
-template<class T>
-orient::AxisAngle<T> axis_angle_from_canonical(const Quat<T>& q) {
-    const Quat<T> c = orient::canonical(q);
-    const Vec3<T> v = c.vec();
-    const T s = orient::stable_norm(v);
-    if (!(s > T(0))) return orient::AxisAngle<T>{Vec3<T>::unit_x(), T(0)};
-    const Vec3<T> axis = orient::detail::squares_are_safe(s) ? v * (T(1) / s) : normalized(v);
-    return orient::AxisAngle<T>{axis, T(2) * orient::detail::atan2_rounded(s, c.w)};
+TEST(Atan2Forms, NonnegativeIndexedIsTheSelectForm) {
+    // The first quadrant of atan2_arguments, in the compensated form's range, with rounded
+    // squares; the float method for float arguments too (its squares exact).
+    const auto args = atan2_arguments<double>(orient::test::sweep_count(200000));
+    int mismatches = 0, counted = 0;
+    for (const auto& [sy, sx] : args) {
+        const double y = std::abs(sy), x = std::abs(sx), m = std::max(y, x);
+        if (!(m >= 0x1p-459 && m <= 0x1p+509)) continue;
+        ++counted;
+        const double y2 = y * y, x2 = x * x;
+        using orient::detail::atan2_nonnegative_compensated;
+        using orient::detail::atan2_nonnegative_float_method;
+        const double a = atan2_nonnegative_compensated<false>(y, x, y2, x2);
+        const double b = atan2_nonnegative_compensated<true>(y, x, y2, x2);
+        const double c = atan2_nonnegative_float_method<false>(y, x, y2, x2);
+        const double d = atan2_nonnegative_float_method<true>(y, x, y2, x2);
+        if (!(same_bits(a, b) && same_bits(c, d)) && ++mismatches <= 10)
+            ADD_FAILURE() << "atan2(" << std::hexfloat << y << ", " << x << "): " << a << " vs "
+                          << b << ", " << c << " vs " << d;
+    }
+    EXPECT_EQ(mismatches, 0) << "of " << counted;
+    EXPECT_GT(counted, 1000);
 }
 
 /// a and b the same bits, or, where a·b + c may be contracted
@@ -203,7 +216,7 @@ TYPED_TEST(AxisAngleFastPath, SignOfWInTheFactorIsTheCanonicalForm) {
         if (!orient::detail::squared_norm_is_safe(orient::squared_norm(q))) continue;
         if (q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0)) continue;
         const orient::AxisAngle<T> got = orient::to_axis_angle(q);
-        expect_same_axis_angle(got, axis_angle_from_canonical(q), q);
+        expect_same_axis_angle(got, orient::to_axis_angle(orient::canonical(q)), q);
         // q and −q are one rotation and, but for w = 0, one canonical quaternion: the same bits.
         if (q.w != T(0)) expect_same_axis_angle(orient::to_axis_angle(-q), got, q);
     }

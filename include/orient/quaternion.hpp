@@ -17,8 +17,10 @@
 #include "error.hpp"
 #include "vector.hpp"
 
+#include <cmath>
 #include <optional>
 #include <ostream>
+#include <type_traits>
 
 namespace orient {
 
@@ -192,6 +194,20 @@ inline Quat<T> canonical(const Quat<T>& q) {
         flip = q.z < T(0);
     return flip ? -q : q;
 }
+
+namespace detail {
+/// ±1, the factor by which canonical(q) multiplies q: the sign of w, and for w = ±0 the
+/// tie-break's (−1 when the first non-zero of x, y, z is negative, else 1). For built-in
+/// floating-point T: copysign for w ≠ 0, so that random rotations cost no mispredicted branch.
+template<Scalar T>
+inline T canonical_factor(const Quat<T>& q) {
+    static_assert(std::is_floating_point_v<T>);
+    if (q.w != T(0)) [[likely]]
+        return std::copysign(T(1), q.w);
+    const T first = q.x != T(0) ? q.x : (q.y != T(0) ? q.y : q.z);
+    return first < T(0) ? T(-1) : T(1);
+}
+} // namespace detail
 
 /// rotate(q, v) = q ⊗ (v, 0) ⊗ q*, computed as v + 2w(u×v) + 2u×(u×v) with u = q's vector part.
 /// Precondition: q is a unit quaternion (non-unit q scales the result by |q|²).

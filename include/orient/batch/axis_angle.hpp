@@ -13,9 +13,11 @@
 //   - every |v| (θ = |r|, |v| of q): 1/|v| by the batch inverse square root and |v| from it by
 //     one Newton step with an exactly formed residual (std::sqrt's value but within a minute
 //     fraction of an ulp of a midpoint; a large θ's cosine would magnify a last-bit difference).
-//   - to_axis_angle: axis v·(1/|v|) and the angle by the scalar's own branch-free atan2
-//     (atan2_rounded of orient/detail/atan2.hpp, in its vector form): with std::sqrt's |v|, the
-//     scalar's values bit for bit.
+//   - to_axis_angle: float computed in double and rounded once, as the scalar; axis v·(1/|v|)
+//     and the angle by the scalar's own branch-free atan2 of |v| and |w|
+//     (atan2_nonnegative_float_method, atan2_nonnegative_compensated of
+//     orient/detail/atan2.hpp, in their vector forms): with std::sqrt's |v|, the scalar's values
+//     bit for bit.
 //   - to_rotation_vector: float computed in double and rounded once, as the scalar; the
 //     scalar's std::atan2 replaced by orient's atan2_compensated<double> (within 0.53 ulp).
 //   So an element equals the scalar conversion within a few ulps (tests/batch_angles_test.cpp
@@ -179,7 +181,7 @@ ORIENT_BATCH_ALWAYS_INLINE bool quat_axis_rejected(T x, T y, T z, T w) {
 /// (zero v: 0 and 1).
 template<class T>
 struct AxisParts {
-    T vx, vy, vz, w, s, inv;
+    T vx, vy, vz, w, n2, s, inv; // n2 = |v|²
     bool zero;
 };
 template<class T>
@@ -187,30 +189,33 @@ ORIENT_BATCH_ALWAYS_INLINE AxisParts<T> axis_parts(T x, T y, T z, T w) {
     const T sg = canonical_sign(w);
     AxisParts<T> p;
     p.vx = x * sg, p.vy = y * sg, p.vz = z * sg, p.w = w * sg;
-    const T n2v = p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
+    p.n2 = p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
     p.zero = (x == T(0)) & (y == T(0)) & (z == T(0));
-    p.inv = inverse_sqrt(select(squares_safe(n2v), n2v, T(1)));
-    p.s = norm_from_squares(n2v, p.inv);
+    p.inv = inverse_sqrt(select(squares_safe(p.n2), p.n2, T(1)));
+    p.s = norm_from_squares(p.n2, p.inv);
     return p;
 }
 
-/// One element of to_axis_angle(Quat): axis v/|v| (identity: (1, 0, 0)), angle 2·atan2(|v|, w).
+/// One element of to_axis_angle(Quat): axis v/|v| (identity: (1, 0, 0)), angle 2·atan2(|v|, w),
+/// in double for float input as the scalar computes it.
 template<class T>
 ORIENT_BATCH_ALWAYS_INLINE bool quat_axis_angle_element(T x, T y, T z, T w, T& ax, T& ay, T& az,
                                                         T& angle) {
-    const AxisParts<T> p = axis_parts(x, y, z, w);
+    using D = double;
+    const AxisParts<D> p = axis_parts(D(x), D(y), D(z), D(w));
     // v·(1/|v|) with a division, as the scalar (then the axis is its value bit for bit).
-    const T r = T(1) / select(p.zero, T(1), p.s);
-    ax = select(p.zero, T(1), p.vx * r);
-    ay = select(p.zero, T(0), p.vy * r);
-    az = select(p.zero, T(0), p.vz * r);
-    // The scalar's atan2 (atan2_rounded: atan2_float, atan2_compensated<double>), vector form.
+    const D r = D(1) / select(p.zero, D(1), p.s);
+    ax = static_cast<T>(select(p.zero, D(1), p.vx * r));
+    ay = static_cast<T>(select(p.zero, D(0), p.vy * r));
+    az = static_cast<T>(select(p.zero, D(0), p.vz * r));
+    // The scalar's atan2 for its arguments (w ≥ 0 here), vector form.
+    D half;
     if constexpr (std::is_same_v<T, float>)
-        angle = T(2) * orient::detail::atan2_float<true>(p.s, p.w);
+        half = orient::detail::atan2_nonnegative_float_method<true>(p.s, p.w, p.n2, p.w * p.w);
     else
-        angle = T(2) * orient::detail::atan2_compensated<T, true>(p.s, p.w);
-    const bool rejected = quat_axis_rejected(x, y, z, w);
-    angle = mark_rejected(rejected, angle);
+        half = orient::detail::atan2_nonnegative_compensated<true>(p.s, p.w, p.n2, p.w * p.w);
+    const bool rejected = quat_axis_rejected(D(x), D(y), D(z), D(w));
+    angle = mark_rejected(rejected, static_cast<T>(D(2) * half));
     return rejected;
 }
 

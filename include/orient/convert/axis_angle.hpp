@@ -59,41 +59,71 @@ inline Quat<T> rotation_z(const T& angle) {
     return rotation_about(Axis::Z, angle);
 }
 
+namespace detail {
+template<Scalar T>
+AxisAngle<T> to_axis_angle_general(const Quat<T>& q);
+} // namespace detail
+
 /// Axis and angle of q: unit axis, angle in [0, π] (q is taken with w ≥ 0), angle computed as
-/// 2·atan2(|v|, |w|) (float: detail::atan2_float, within 0.5 ulp) and axis as v/|v|, both
-/// accurate near 0 and π and for slightly non-unit q.
+/// 2·atan2(|v|, |w|) and axis as v/|v| (times the sign canonical(q) applies), both accurate near
+/// 0 and π and for slightly non-unit q. float: computed in double (where every finite float's
+/// squares are exact and safe) and rounded once, the angle by
+/// detail::atan2_nonnegative_float_method (correctly rounded but within 1.2e-6 ulp of a tie).
+/// double: the angle by detail::atan2_nonnegative_compensated (within 0.6 ulp), for q with safe
+/// squares; huge or tiny q are scaled by their largest component first. Other scalar types:
+/// their own atan2, through ADL.
 /// The identity (v = 0) returns axis (1, 0, 0), angle 0. Precondition: q finite and non-zero.
 template<Scalar T>
 inline AxisAngle<T> to_axis_angle(const Quat<T>& q) {
-    // Huge q (|v| overflowing) or tiny: the same rotation from q scaled by its largest component.
-    if (!detail::squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
-        return to_axis_angle(q / max_abs(q));
-    if constexpr (std::is_floating_point_v<T>) {
-        // w ≠ 0: canonical(q) is sign(w)·q, and the sign goes into the axis's factor instead of
-        // a branch on it (which random rotations mispredict): the same bits, as |v| and the
-        // atan2 of |w| do not see it and v·(±1/s) = ±(v·(1/s)). w = 0 (the tie-break of
-        // `canonical`) takes the general path below.
-        if (q.w != T(0)) [[likely]] {
-            using std::abs;
-            using std::copysign;
+    using std::abs;
+    using std::sqrt;
+    if constexpr (std::is_same_v<T, float>) {
+        const double x = q.x, y = q.y, z = q.z, w = q.w;
+        const double s2 = x * x + y * y + z * z, c2 = w * w;
+        if (detail::squared_norm_is_safe(s2 + c2)) [[likely]] { // q finite and non-zero
+            if (!(s2 > 0.0)) return AxisAngle<T>{Vec3<T>::unit_x(), T(0)};
+            const double s = sqrt(s2);
+            const double f = double(detail::canonical_factor(q)) / s;
+            const double half = detail::atan2_nonnegative_float_method(s, abs(w), s2, c2);
+            return AxisAngle<T>{Vec3<T>{float(x * f), float(y * f), float(z * f)},
+                                float(2.0 * half)};
+        }
+    } else if constexpr (std::is_same_v<T, double>) {
+        if (detail::squared_norm_is_safe(squared_norm(q))) [[likely]] {
+            // canonical(q)'s sign goes into the axis's factor instead of a branch on it (which
+            // random rotations mispredict): the same bits, as |v| and |w| do not see it and
+            // v·(±1/s) = ±(v·(1/s)).
             const Vec3<T> v = q.vec();
             const T s = stable_norm(v);
             if (!(s > T(0))) return AxisAngle<T>{Vec3<T>::unit_x(), T(0)};
-            const T f = copysign(T(1), q.w);
+            const T f = detail::canonical_factor(q);
+            // Outside the range of exact squares (|v| subnormal: a turn below 1e-300 rad) s is
+            // rounded coarsely and v / s is not unit; normalized() rescales v first.
             const Vec3<T> axis = detail::squares_are_safe(s) ? v * (f / s) : normalized(v) * f;
-            return AxisAngle<T>{axis, T(2) * detail::atan2_rounded(s, abs(q.w))};
+            const T half = detail::atan2_nonnegative_compensated(s, abs(q.w), dot(v, v), q.w * q.w);
+            return AxisAngle<T>{axis, T(2) * half};
         }
     }
+    return detail::to_axis_angle_general(q);
+}
+
+namespace detail {
+/// to_axis_angle for what its fast paths leave (a separate function, so that to_axis_angle is
+/// not recursive and can be inlined into a caller's loop): huge or tiny q (|v| overflowing or
+/// underflowing) scaled by the largest component, other scalar types, and NaN, infinite or zero
+/// q (outside the precondition).
+template<Scalar T>
+AxisAngle<T> to_axis_angle_general(const Quat<T>& q) {
+    if (!squared_norm_is_safe(squared_norm(q)) && is_finite(q) && max_abs(q) > T(0))
+        return to_axis_angle(q / max_abs(q));
     const Quat<T> c = canonical(q);
     const Vec3<T> v = c.vec();
     const T s = stable_norm(v);
     if (!(s > T(0))) return AxisAngle<T>{Vec3<T>::unit_x(), T(0)};
-    // Outside the range of exact squares (|v| subnormal: a turn below 1e-300 rad in double) s is
-    // rounded coarsely and v / s is not unit; normalized() rescales v first.
-    // In range, v·(1/s): one division; the direction of v to one rounding per component.
-    const Vec3<T> axis = detail::squares_are_safe(s) ? v * (T(1) / s) : normalized(v);
-    return AxisAngle<T>{axis, T(2) * detail::atan2_rounded(s, c.w)};
+    const Vec3<T> axis = squares_are_safe(s) ? v * (T(1) / s) : normalized(v);
+    return AxisAngle<T>{axis, T(2) * atan2_rounded(s, c.w)};
 }
+} // namespace detail
 
 /// The quaternion of a rotation vector r (angle |r|, axis r/|r|), as ±(sin(θ/2)/θ · r, cos(θ/2))
 /// with w ≥ 0, and a series for sin(θ/2)/θ near 0, so tiny rotation vectors are exact

@@ -11,6 +11,8 @@
 //   (w = |cos h|, the sign in the sine's factor) against canonical() of (axis·sin h, cos h);
 // - orient/quaternion.hpp: canonical's multiplication by copysign(1, w) against the sign flip by
 //   branches it replaces, signed zeros included;
+// - orient/interpolate.hpp: nlerp in SIMD lanes (orient/detail/quat_lanes.hpp) against its scalar
+//   form;
 // - orient/convert/euler.hpp: to_euler's three atan2 in lanes (atan2_rounded_lanes) against the
 //   three calls, in all 24 conventions, near and at gimbal lock too; float to_quat(EulerAngles)
 //   with orient's sincos against the batch kernel, which has always used it.
@@ -388,6 +390,92 @@ TYPED_TEST(EulerLanes, FloatToQuatIsTheBatchKernel) {
                 << got << " vs " << batch[i];
         }
     }
+}
+
+/// nlerp as its scalar code computes it (orient/interpolate.hpp, the form for types without SIMD
+/// lanes): dot products in pairs, (1 − t)·a + (±t)·b, each component divided by √|n|².
+template<class T>
+Quat<T> nlerp_scalar_form(const Quat<T>& a, const Quat<T>& b, T t, orient::SlerpPath path) {
+    using orient::SlerpPath;
+    if (t == T(0)) return a;
+    const T d = orient::detail::pairwise_dot(a, b);
+    const bool flip = path == SlerpPath::as_given  ? false
+                      : path == SlerpPath::longest ? !(d < T(0))
+                                                   : d < T(0);
+    const T tb = flip ? -t : t;
+    if (t == T(1)) return b * tb;
+    const Quat<T> n = a * (T(1) - t) + b * tb;
+    return n / std::sqrt(orient::detail::pairwise_dot(n, n));
+}
+
+template<class T>
+class NlerpLanes : public ::testing::Test {};
+TYPED_TEST_SUITE(NlerpLanes, Builtins);
+
+// nlerp's SIMD lanes (orient/detail/quat_lanes.hpp: SSE for float, AVX or SSE2 for double) give
+// the scalar form's bits: random unit and non-unit keys, nearly equal, nearly opposite and
+// orthogonal ones (a·b near 0, where the order of the sum decides the path), every path, t at and
+// beside 0 and 1, inside and outside [0, 1].
+TYPED_TEST(NlerpLanes, LanesAreTheScalarForm) {
+    using T = TypeParam;
+    if constexpr (!orient::detail::quat_lanes_available<T>)
+        GTEST_SKIP() << "no SIMD lanes on this target";
+    std::mt19937_64 rng(80);
+    std::normal_distribution<double> gauss;
+    const auto random_quat = [&] {
+        return Quat<T>::from_xyzw(T(gauss(rng)), T(gauss(rng)), T(gauss(rng)), T(gauss(rng)));
+    };
+    std::vector<std::pair<Quat<T>, Quat<T>>> keys;
+    for (int i = 0; i < orient::test::sweep_count(5000); ++i) {
+        const Quat<T> a = orient::normalize(random_quat()), b = orient::normalize(random_quat());
+        keys.emplace_back(a, b);
+        keys.emplace_back(random_quat(), random_quat()); // not unit
+        const Quat<T> small = random_quat() * T(1e-4);
+        keys.emplace_back(a, orient::normalize(a + small));  // nearly equal
+        keys.emplace_back(a, orient::normalize(-a + small)); // nearly opposite
+        // Orthogonal to a, then tilted by an ulp-sized amount: a·b within rounding of 0.
+        const Quat<T> r = random_quat();
+        const Quat<T> o = orient::normalize(r - a * orient::dot(a, r));
+        keys.emplace_back(a, o);
+        keys.emplace_back(a, orient::normalize(o + a * orient::epsilon<T>()));
+    }
+    const T ts[] = {T(0),
+                    T(1),
+                    T(0.3),
+                    T(0.5),
+                    T(-0.25),
+                    T(1.75),
+                    T(1e-7),
+                    std::nextafter(T(1), T(0)),
+                    std::nextafter(T(0), T(1))};
+    using orient::SlerpPath;
+    int mismatches = 0;
+    for (const auto& [a, b] : keys) {
+        // Where the compiler may fuse a·b + c (the native copy), the sign of a rounding-level
+        // a·b depends on how it fused each sum: the path is then either one.
+        using std::abs;
+        if (orient::test::fp_contraction_possible &&
+            abs(orient::dot(a, b)) < T(64) * orient::epsilon<T>())
+            continue;
+        for (const T t : ts)
+            for (const SlerpPath path :
+                 {SlerpPath::shortest, SlerpPath::as_given, SlerpPath::longest}) {
+                Quat<T> got, want;
+                try {
+                    want = nlerp_scalar_form(a, b, t, path);
+                    got = orient::nlerp(a, b, t, path);
+                } catch (const orient::invalid_input&) {
+                    continue; // the zero blend (opposite keys at t = 1/2): tested elsewhere
+                }
+                const bool same = same_bits_unless_contracted(got.x, want.x) &&
+                                  same_bits_unless_contracted(got.y, want.y) &&
+                                  same_bits_unless_contracted(got.z, want.z) &&
+                                  same_bits_unless_contracted(got.w, want.w);
+                if (!same && ++mismatches <= 10)
+                    ADD_FAILURE() << a << ' ' << b << " t = " << t << ": " << got << " vs " << want;
+            }
+    }
+    EXPECT_EQ(mismatches, 0);
 }
 
 } // namespace

@@ -17,6 +17,7 @@
 #include "batch/always_inline.hpp"
 #include "batch/multiply_add.hpp"
 #include "batch/select.hpp"
+#include "detail/quat_lanes.hpp"
 #include "error.hpp"
 #include "exp_map_jacobians.hpp"
 #include "quaternion.hpp"
@@ -137,17 +138,16 @@ namespace detail {
 /// nlerp's rare case, out of line so that nlerp's common path inlines (and vectorises its
 /// division): the blend n = (1 − t)·a + t·e, e = detail::path_end(a, b, path), has a squared
 /// norm that is not safe (n is zero, NaN, or so huge or tiny that |n|² over- or underflows).
-/// Throws for the zero quaternion; otherwise `out` = the scale-safe normalize(n).
+/// Throws for the zero quaternion; otherwise returns the scale-safe normalize(n).
 template<Scalar T>
-ORIENT_COLD void nlerp_rare(Quat<T>& out, const Quat<T>& a, const Quat<T>& b, const T& t,
-                            SlerpPath path) {
+ORIENT_COLD Quat<T> nlerp_rare(const Quat<T>& a, const Quat<T>& b, const T& t, SlerpPath path) {
     const Quat<T> e = path_end(a, b, path);
     const Quat<T> n = a * (T(1) - t) + e * t;
     if (!(max_abs(n) > T(0)))
         throw invalid_input(detail::describe("nlerp of ", a, " and ", e, " at t = ", t,
                                              " is the zero quaternion: the keys are opposite "
                                              "quaternions (use SlerpPath::shortest or slerp)"));
-    out = normalize(n);
+    return normalize(n);
 }
 } // namespace detail
 
@@ -161,37 +161,45 @@ ORIENT_COLD void nlerp_rare(Quat<T>& out, const Quat<T>& a, const Quat<T>& b, co
 /// Computed as n = (1 − t)·a + (±t)·b, the sign of e folded into the weight of b (the same numbers
 /// as with e itself: negation is exact), then n/|n|, each component divided by the plain square
 /// root of |n|² when that is safe; otherwise (zero, NaN, huge or tiny n) the scale-safe
-/// normalize, or the throw, of detail::nlerp_rare.
+/// normalize, or the throw, of detail::nlerp_rare. Both dot products (a·b for the path, |n|²)
+/// are summed in pairs (detail::pairwise_dot), so that float and double compute in four SIMD
+/// lanes (orient/detail/quat_lanes.hpp) with the same bits as this scalar code.
 template<Scalar T>
 inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
                      SlerpPath path = SlerpPath::shortest) {
     using std::sqrt;
-    if (t == T(0)) return a;
-    const T d = dot(a, b);
     // e = −b where detail::path_end takes −b. Only the weight of b depends on it (a select the
     // compiler makes branch-free): were b itself chosen, the code after the choice would be
     // duplicated for each sign, a branch on the sign of a·b that random keys mispredict half
     // of the time.
-    const bool flip = path == SlerpPath::as_given  ? false
-                      : path == SlerpPath::longest ? !(d < T(0))
-                                                   : d < T(0);
-    const T tb = flip ? -t : t;
-    if (t == T(1)) return b * tb; // ±b exactly
-    const Quat<T> n = a * (T(1) - t) + b * tb;
-    const T n2 = dot(n, n);
-    const bool safe = detail::squared_norm_is_safe(n2);
-    if constexpr (std::is_floating_point_v<T>) {
-        // The division is done before the test (IEEE arithmetic: no trap on 0 or NaN) and the
-        // rare path overwrites it: one result, so the compiler can vectorise the division.
-        Quat<T> r = n / sqrt(n2);
-        if (!safe) [[unlikely]]
-            detail::nlerp_rare(r, a, b, t, path);
-        return r;
+    const auto weight_of_b = [&](const T& d) {
+        const bool flip = path == SlerpPath::as_given  ? false
+                          : path == SlerpPath::longest ? !(d < T(0))
+                                                       : d < T(0);
+        return flip ? -t : t;
+    };
+    if constexpr (detail::quat_lanes_available<T>) {
+        // Every return is a store of lanes (a, ±b, the blend normalised): returned from lanes
+        // and from scalars, the result would be taken apart into components and put together
+        // again.
+        using L = detail::QuatLanes<T>;
+        const L la = L::load(a), lb = L::load(b);
+        if (t == T(0)) return la.store();
+        const T tb = weight_of_b((la * lb).pairwise_sum());
+        if (t == T(1)) return (lb * L::broadcast(tb)).store(); // ±b exactly
+        const L n = la * L::broadcast(T(1) - t) + lb * L::broadcast(tb);
+        const T n2 = (n * n).pairwise_sum();
+        if (!detail::squared_norm_is_safe(n2)) [[unlikely]]
+            return detail::nlerp_rare(a, b, t, path);
+        return (n / L::broadcast_sqrt(n2)).store();
     } else {
-        if (safe) return n / sqrt(n2);
-        Quat<T> r;
-        detail::nlerp_rare(r, a, b, t, path);
-        return r;
+        if (t == T(0)) return a;
+        const T tb = weight_of_b(detail::pairwise_dot(a, b));
+        if (t == T(1)) return b * tb; // ±b exactly
+        const Quat<T> n = a * (T(1) - t) + b * tb;
+        const T n2 = detail::pairwise_dot(n, n);
+        if (detail::squared_norm_is_safe(n2)) return n / sqrt(n2);
+        return detail::nlerp_rare(a, b, t, path);
     }
 }
 

@@ -12,7 +12,8 @@
 // - orient/quaternion.hpp: canonical's multiplication by copysign(1, w) against the sign flip by
 //   branches it replaces, signed zeros included;
 // - orient/interpolate.hpp: nlerp in SIMD lanes (orient/detail/quat_lanes.hpp) against its scalar
-//   form;
+//   form; orient/convert/quaternion_matrix.hpp: to_mat3 in SIMD lanes
+//   (orient/detail/quat_matrix_lanes.hpp) against quat_matrix_scaled, signed zeros included;
 // - orient/convert/euler.hpp: to_euler's three atan2 in lanes (atan2_rounded_lanes) against the
 //   three calls, in all 24 conventions, near and at gimbal lock too; float to_quat(EulerAngles)
 //   with orient's sincos against the batch kernel, which has always used it.
@@ -476,6 +477,57 @@ TYPED_TEST(NlerpLanes, LanesAreTheScalarForm) {
             }
     }
     EXPECT_EQ(mismatches, 0);
+}
+
+template<class T>
+class MatrixLanes : public ::testing::Test {};
+TYPED_TEST_SUITE(MatrixLanes, Builtins);
+
+// to_mat3's SIMD lanes (orient/detail/quat_matrix_lanes.hpp: SSE for float, AVX2 for double)
+// give quat_matrix_scaled's bits, the scalar form the batch kernel shares: random unit and
+// slightly non-unit q, signed zeros in every component, pure rotations about one axis. (Where
+// the compiler may fuse the scalar form, within 4 ε: a fused product in a cancelling sum.)
+TYPED_TEST(MatrixLanes, LanesAreTheScalarForm) {
+    using T = TypeParam;
+    if constexpr (!orient::detail::quat_matrix_lanes_available<T>) {
+        GTEST_SKIP() << "no SIMD lanes for to_mat3 on this target";
+    } else {
+        std::mt19937_64 rng(81);
+        std::normal_distribution<double> gauss;
+        std::vector<Quat<T>> qs;
+        for (int i = 0; i < orient::test::sweep_count(20000); ++i) {
+            const Quat<T> q = orient::normalize(
+                Quat<T>::from_xyzw(T(gauss(rng)), T(gauss(rng)), T(gauss(rng)), T(gauss(rng))));
+            qs.push_back(q);
+            qs.push_back(q * (T(1) + T(gauss(rng)) * T(1e-5))); // non-unit, still near 1
+        }
+        for (const T a : {T(0), -T(0), T(1), T(-1), T(0.6), T(-0.8)})
+            for (const T b : {T(0), -T(0), T(0.8), T(-0.6)}) {
+                qs.push_back(Quat<T>::from_xyzw(a, b, -T(0), T(0)));
+                qs.push_back(Quat<T>::from_xyzw(-T(0), a, b, T(0)));
+                qs.push_back(Quat<T>::from_xyzw(b, T(0), a, -T(0)));
+                qs.push_back(Quat<T>::from_xyzw(T(0), -T(0), a, b));
+            }
+        int mismatches = 0, counted = 0;
+        for (const Quat<T>& q : qs) {
+            const orient::detail::QuatMatrixLanes<T> lanes(q);
+            EXPECT_TRUE(
+                same_bits_unless_contracted(lanes.n2, orient::detail::matrix_squared_norm(q)));
+            using std::abs;
+            if (!(abs(lanes.n2 - T(1)) <= orient::detail::near_unit_half_width<T>())) continue;
+            ++counted;
+            const T s = orient::detail::near_unit_matrix_scale(lanes.n2);
+            const orient::Mat3<T> got = lanes.matrix(s);
+            const orient::Mat3<T> want = orient::detail::quat_matrix_scaled(q, s);
+            bool same = true;
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    same = same && same_bits_unless_contracted_absolute(got(r, c), want(r, c));
+            if (!same && ++mismatches <= 10) ADD_FAILURE() << q << ": " << got << " vs " << want;
+        }
+        EXPECT_EQ(mismatches, 0) << "of " << counted;
+        EXPECT_GT(counted, 1000);
+    }
 }
 
 } // namespace

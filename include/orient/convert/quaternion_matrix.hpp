@@ -6,6 +6,7 @@
 
 #include "../batch/always_inline.hpp"
 #include "../batch/select.hpp"
+#include "../detail/quat_matrix_lanes.hpp"
 #include "../matrix.hpp"
 #include "../quaternion.hpp"
 
@@ -142,14 +143,24 @@ ORIENT_COLD Mat3<T> to_mat3_general(const Quat<T>& q);
 /// rounding, and far beyond) s is 2(2 − |q|²) = 4 − 2|q|², which is 2/|q|² to below ε/8, with no
 /// division; other |q|² take detail::to_mat3_general (the division, out of line).
 /// Any scale: huge or tiny q (|q|² over- or underflowing) is rescaled first.
+/// float (SSE) and double (AVX2) compute the common case in SIMD lanes, the same numbers
+/// (detail::QuatMatrixLanes).
 /// Precondition: q ≠ 0 and finite (NaN entries otherwise).
 template<Scalar T>
 inline Mat3<T> to_mat3(const Quat<T>& q) {
     using std::abs;
-    const T n2 = detail::matrix_squared_norm(q);
-    if (abs(n2 - T(1)) <= detail::near_unit_half_width<T>()) [[likely]]
-        return detail::quat_matrix_scaled(q, detail::near_unit_matrix_scale(n2));
-    return detail::to_mat3_general(q);
+    if constexpr (detail::quat_matrix_lanes_available<T>) {
+        // The same numbers in SIMD lanes (orient/detail/quat_matrix_lanes.hpp).
+        const detail::QuatMatrixLanes<T> lanes(q);
+        if (abs(lanes.n2 - T(1)) <= detail::near_unit_half_width<T>()) [[likely]]
+            return lanes.matrix(detail::near_unit_matrix_scale(lanes.n2));
+        return detail::to_mat3_general(q);
+    } else {
+        const T n2 = detail::matrix_squared_norm(q);
+        if (abs(n2 - T(1)) <= detail::near_unit_half_width<T>()) [[likely]]
+            return detail::quat_matrix_scaled(q, detail::near_unit_matrix_scale(n2));
+        return detail::to_mat3_general(q);
+    }
 }
 
 namespace detail {

@@ -394,12 +394,13 @@ TYPED_TEST(EulerLanes, FloatToQuatIsTheBatchKernel) {
 }
 
 /// nlerp as its scalar code computes it (orient/interpolate.hpp, the form for types without SIMD
-/// lanes): dot products in pairs, (1 − t)·a + (±t)·b, each component divided by √|n|².
+/// lanes): the path by orient::dot, (1 − t)·a + (±t)·b, each component divided by √|n|², |n|²
+/// summed in pairs.
 template<class T>
 Quat<T> nlerp_scalar_form(const Quat<T>& a, const Quat<T>& b, T t, orient::SlerpPath path) {
     using orient::SlerpPath;
     if (t == T(0)) return a;
-    const T d = orient::detail::pairwise_dot(a, b);
+    const T d = orient::dot(a, b);
     const bool flip = path == SlerpPath::as_given  ? false
                       : path == SlerpPath::longest ? !(d < T(0))
                                                    : d < T(0);
@@ -415,8 +416,8 @@ TYPED_TEST_SUITE(NlerpLanes, Builtins);
 
 // nlerp's SIMD lanes (orient/detail/quat_lanes.hpp: SSE for float, AVX or SSE2 for double) give
 // the scalar form's bits: random unit and non-unit keys, nearly equal, nearly opposite and
-// orthogonal ones (a·b near 0, where the order of the sum decides the path), every path, t at and
-// beside 0 and 1, inside and outside [0, 1].
+// orthogonal ones (a·b near 0, where the order of the sum decides the path: orient::dot's, as
+// slerp's), every path, t at and beside 0 and 1, inside and outside [0, 1].
 TYPED_TEST(NlerpLanes, LanesAreTheScalarForm) {
     using T = TypeParam;
     if constexpr (!orient::detail::quat_lanes_available<T>)

@@ -161,9 +161,11 @@ ORIENT_COLD Quat<T> nlerp_rare(const Quat<T>& a, const Quat<T>& b, const T& t, S
 /// Computed as n = (1 − t)·a + (±t)·b, the sign of e folded into the weight of b (the same numbers
 /// as with e itself: negation is exact), then n/|n|, each component divided by the plain square
 /// root of |n|² when that is safe; otherwise (zero, NaN, huge or tiny n) the scale-safe
-/// normalize, or the throw, of detail::nlerp_rare. Both dot products (a·b for the path, |n|²)
-/// are summed in pairs (detail::pairwise_dot), so that float and double compute in four SIMD
-/// lanes (orient/detail/quat_lanes.hpp) with the same bits as this scalar code.
+/// normalize, or the throw, of detail::nlerp_rare. The path's a·b is orient::dot (the order
+/// every interpolation's path choice takes, detail::path_end: for keys at right angles to
+/// rounding they all take the same end); |n|² is summed in pairs (detail::pairwise_dot), so that
+/// float and double compute in four SIMD lanes (orient/detail/quat_lanes.hpp) with the same bits
+/// as this scalar code.
 template<Scalar T>
 inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
                      SlerpPath path = SlerpPath::shortest) {
@@ -185,7 +187,7 @@ inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
         using L = detail::QuatLanes<T>;
         const L la = L::load(a), lb = L::load(b);
         if (t == T(0)) return la.store();
-        const T tb = weight_of_b((la * lb).pairwise_sum());
+        const T tb = weight_of_b((la * lb).ordered_sum());
         if (t == T(1)) return (lb * L::broadcast(tb)).store(); // ±b exactly
         const L n = la * L::broadcast(T(1) - t) + lb * L::broadcast(tb);
         const T n2 = (n * n).pairwise_sum();
@@ -194,7 +196,7 @@ inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
         return (n / L::broadcast_sqrt(n2)).store();
     } else {
         if (t == T(0)) return a;
-        const T tb = weight_of_b(detail::pairwise_dot(a, b));
+        const T tb = weight_of_b(dot(a, b));
         if (t == T(1)) return b * tb; // ±b exactly
         const Quat<T> n = a * (T(1) - t) + b * tb;
         const T n2 = detail::pairwise_dot(n, n);

@@ -95,7 +95,8 @@ inline T dot(const Quat<T>& a, const Quat<T>& b) {
 
 namespace detail {
 /// a·b summed in pairs, (x·x' + z·z') + (y·y' + w·w'): the order of a four-lane SIMD sum
-/// (orient/detail/quat_lanes.hpp), for functions that take their dot products that way (nlerp).
+/// (orient/detail/quat_lanes.hpp), for functions that take their dot products that way (nlerp's
+/// |n|²).
 template<Scalar T>
 inline T pairwise_dot(const Quat<T>& a, const Quat<T>& b) {
     return (a.x * b.x + a.z * b.z) + (a.y * b.y + a.w * b.w);

@@ -45,11 +45,11 @@ ORIENT_BATCH_ALWAYS_INLINE Quat<T> nlerp_normalized_blend(const Quat<T>& a, cons
 }
 
 /// nlerp(a, b, t, SlerpPath::shortest) for unit a, b without branches. The path is chosen by the
-/// sign of a·b rounded as the scalar nlerp rounds it (orient::detail::pairwise_dot, never fused),
-/// so both take the same end.
+/// sign of dot(a, b) rounded as the scalar nlerp rounds it (never fused), so both take the same
+/// end.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE Quat<T> nlerp_shortest(const Quat<T>& a, const Quat<T>& b, T t) {
-    const bool flip = orient::detail::pairwise_dot(a, b) < T(0);
+    const bool flip = dot(a, b) < T(0);
     const Quat<T> n = nlerp_normalized_blend(a, b, t, select(flip, -t, t));
     const T ex = select(flip, -b.x, b.x), ey = select(flip, -b.y, b.y),
             ez = select(flip, -b.z, b.z), ew = select(flip, -b.w, b.w);
@@ -191,8 +191,7 @@ struct NlerpInteriorElement {
     T t;
     explicit NlerpInteriorElement(T t_) : t(t_) {}
     ORIENT_BATCH_ALWAYS_INLINE static Quat<T> at(const Quat<T>& a, const Quat<T>& b, T t) {
-        return nlerp_normalized_blend(a, b, t,
-                                      select(orient::detail::pairwise_dot(a, b) < T(0), -t, t));
+        return nlerp_normalized_blend(a, b, t, select(dot(a, b) < T(0), -t, t));
     }
     ORIENT_BATCH_ALWAYS_INLINE Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const {
         return at(a, b, t);

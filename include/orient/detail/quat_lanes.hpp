@@ -2,9 +2,10 @@
 // (x, y, z, w), for scalar functions whose work is the same on every component (nlerp's blend,
 // its squared norm and its division).
 //
-// Each lane rounds as the scalar expression on that component does, and the horizontal sum is
-// (x + z) + (y + w) in every form (pairwise_dot in orient/quaternion.hpp): so the lanes give the
-// same bits as the scalar code they replace, which is what targets without them run.
+// Each lane rounds as the scalar expression on that component does, and the horizontal sums are
+// ((x + y) + z) + w (ordered_sum: orient::dot's order) or (x + z) + (y + w) (pairwise_sum:
+// orient::detail::pairwise_dot's) in every form: so the lanes give the same bits as the scalar
+// code they replace, which is what targets without them run.
 // - float: SSE (every x86-64 target).
 // - double: AVX where the target has it, else SSE2's two halves.
 // quat_lanes_available<T> is false for other types and targets (the callers' scalar code runs).
@@ -58,6 +59,13 @@ struct QuatLanes<float> {
     friend QuatLanes operator*(QuatLanes a, QuatLanes b) { return {_mm_mul_ps(a.v, b.v)}; }
     friend QuatLanes operator+(QuatLanes a, QuatLanes b) { return {_mm_add_ps(a.v, b.v)}; }
     friend QuatLanes operator/(QuatLanes a, QuatLanes b) { return {_mm_div_ps(a.v, b.v)}; }
+    /// ((x + y) + z) + w: orient::dot's order.
+    float ordered_sum() const {
+        const float x = _mm_cvtss_f32(v), y = _mm_cvtss_f32(_mm_shuffle_ps(v, v, 1));
+        const float z = _mm_cvtss_f32(_mm_movehl_ps(v, v)),
+                    w = _mm_cvtss_f32(_mm_shuffle_ps(v, v, 3));
+        return ((x + y) + z) + w;
+    }
     /// (x + z) + (y + w).
     float pairwise_sum() const {
         const __m128 s = _mm_add_ps(v, _mm_movehl_ps(v, v)); // (x + z, y + w, ..)
@@ -93,6 +101,12 @@ struct QuatLanes<double> {
     friend QuatLanes operator/(QuatLanes a, QuatLanes b) {
         return {_mm256_div_pd(a.v, b.v)};
     }
+    /// ((x + y) + z) + w: orient::dot's order.
+    double ordered_sum() const {
+        const __m128d xy = _mm256_castpd256_pd128(v), zw = _mm256_extractf128_pd(v, 1);
+        return ((_mm_cvtsd_f64(xy) + _mm_cvtsd_f64(_mm_unpackhi_pd(xy, xy))) + _mm_cvtsd_f64(zw)) +
+               _mm_cvtsd_f64(_mm_unpackhi_pd(zw, zw));
+    }
     /// (x + z) + (y + w).
     double pairwise_sum() const {
         const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
@@ -124,6 +138,11 @@ struct QuatLanes<double> {
     }
     friend QuatLanes operator/(QuatLanes a, QuatLanes b) {
         return {_mm_div_pd(a.xy, b.xy), _mm_div_pd(a.zw, b.zw)};
+    }
+    /// ((x + y) + z) + w: orient::dot's order.
+    double ordered_sum() const {
+        return ((_mm_cvtsd_f64(xy) + _mm_cvtsd_f64(_mm_unpackhi_pd(xy, xy))) + _mm_cvtsd_f64(zw)) +
+               _mm_cvtsd_f64(_mm_unpackhi_pd(zw, zw));
     }
     /// (x + z) + (y + w).
     double pairwise_sum() const {

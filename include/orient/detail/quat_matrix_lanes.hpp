@@ -50,11 +50,11 @@ static_assert(sizeof(Mat3<float>) == 9 * sizeof(float) &&
 /// matrix for the scale s = 2/|q|² (near_unit_matrix_scale(n2)).
 template<>
 struct QuatMatrixLanes<float> {
-    __m128 v, sq;
+    __m128 v;
     float xx, yy, n2;
     explicit QuatMatrixLanes(const Quat<float>& q) {
         v = _mm_loadu_ps(&q.x);
-        sq = _mm_mul_ps(v, v);
+        const __m128 sq = _mm_mul_ps(v, v);
         xx = _mm_cvtss_f32(sq);
         yy = _mm_cvtss_f32(_mm_shuffle_ps(sq, sq, 1));
         const float zz = _mm_cvtss_f32(_mm_movehl_ps(sq, sq));
@@ -80,7 +80,7 @@ struct QuatMatrixLanes<float> {
         const __m128 q2 = _mm_xor_ps(_mm_mul_ps(_mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 2)),
                                                 _mm_shuffle_ps(v, v, _MM_SHUFFLE(0, 1, 0, 2))),
                                      sign012);
-        alignas(16) float e[12];
+        alignas(16) float e[9];
         _mm_store_ps(e, _mm_add_ps(k, _mm_mul_ps(sv, _mm_add_ps(p1, q1))));
         _mm_store_ps(e + 4, _mm_add_ps(k, _mm_mul_ps(sv, _mm_add_ps(p2, q2))));
         e[8] = 1.0f - s * (xx + yy);
@@ -128,7 +128,7 @@ struct QuatMatrixLanes<double> {
             _mm256_xor_pd(_mm256_mul_pd(_mm256_permute4x64_pd(v, _MM_SHUFFLE(3, 3, 3, 2)),
                                         _mm256_permute4x64_pd(v, _MM_SHUFFLE(0, 1, 0, 2))),
                           sign012);
-        alignas(32) double e[12];
+        alignas(32) double e[9];
         _mm256_store_pd(e, _mm256_add_pd(k, _mm256_mul_pd(sv, _mm256_add_pd(p1, q1))));
         _mm256_store_pd(e + 4, _mm256_add_pd(k, _mm256_mul_pd(sv, _mm256_add_pd(p2, q2))));
         e[8] = 1.0 - s * (xx + yy);

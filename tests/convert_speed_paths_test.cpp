@@ -365,10 +365,11 @@ TYPED_TEST(EulerLanes, ToEulerIsTheThreeAtan2Form) {
     EXPECT_GT(checked, 1000);
 }
 
-TYPED_TEST(EulerLanes, FloatToQuatIsTheBatchKernel) {
+TYPED_TEST(EulerLanes, ToQuatIsTheBatchKernel) {
     using T = TypeParam;
-    if constexpr (!std::is_same_v<T, float> || !orient::batch::detail::euler_vectorised<T>)
-        GTEST_SKIP() << "to_quat uses orient's sincos for float on vectorising targets only";
+    if constexpr (!orient::detail::sincos_lanes_preferred<T> ||
+                  !orient::batch::detail::euler_vectorised<T>)
+        GTEST_SKIP() << "to_quat takes the batch kernel's sincos where both run vectorised";
     std::mt19937_64 rng(81);
     std::uniform_real_distribution<double> uniform(-7, 7);
     std::vector<std::array<T, 3>> angles;

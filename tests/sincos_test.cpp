@@ -9,6 +9,8 @@
 
 #include <orient/detail/sincos.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -18,14 +20,16 @@ namespace {
 
 using orient::test::Ref;
 
+using orient::test::same_bits;
 using orient::test::ulps_from;
 
 /// The measured bound (ulps of the result): float is rounded once from double (within half an
 /// ulp plus the double evaluation's 2^−12 ulp); double is reduced and summed in two parts
-/// (measured up to 0.76 ulp, near |r| = π/4).
+/// (measured up to 0.76 ulp over this sweep, 0.806 over 2·10^7 random arguments, near
+/// |r| = π/4; the bound leaves room for arguments the sweep has not met).
 template<class T>
 double ulp_bound() {
-    return std::is_same_v<T, float> ? 0.5 + 1.0 / 4096 : 0.8;
+    return std::is_same_v<T, float> ? 0.5 + 1.0 / 4096 : 0.85;
 }
 
 template<class T>
@@ -123,6 +127,33 @@ TYPED_TEST(SinCos, VectorFormEqualsScalarForm) {
                   std::bit_cast<orient::detail::BitsOf<T>>(b.cos))
             << x;
     }
+}
+
+// The four lanes (one vector-extension evaluation with GCC and Clang) give each lane the scalar
+// form's value: bit for bit, or where the compiler may contract a·b + c within 1 ulp (the vector
+// and the scalar code are then fused separately).
+TYPED_TEST(SinCos, LanesEqualTheScalarForm) {
+    using T = TypeParam;
+    const auto inputs = sincos_inputs<T>(orient::test::sweep_count(20000));
+    const auto agree = [](T a, T b) {
+        if (!orient::test::fp_contraction_possible) return same_bits(a, b);
+        const T m = std::max(std::abs(a), std::abs(b));
+        return std::abs(a - b) <= std::nextafter(m, std::numeric_limits<T>::infinity()) - m;
+    };
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i + 4 <= inputs.size(); i += 3) { // overlapping groups: every lane
+        const std::array<T, 4> x = {inputs[i], inputs[i + 1], inputs[i + 2], inputs[i + 3]};
+        const auto lanes = orient::detail::sincos_lanes<T>(x);
+        for (std::size_t k = 0; k < 4; ++k) {
+            const auto want = orient::detail::sincos<T, true>(x[k]);
+            if (!(agree(lanes[k].sin, want.sin) && agree(lanes[k].cos, want.cos)) &&
+                ++mismatches <= 10)
+                ADD_FAILURE() << "lane " << k << " of sincos_lanes(" << std::hexfloat << x[k]
+                              << "): " << lanes[k].sin << ", " << lanes[k].cos << " vs " << want.sin
+                              << ", " << want.cos;
+        }
+    }
+    EXPECT_EQ(mismatches, 0u);
 }
 
 // sin is odd bit for bit and cos even; ±0 give (±0, 1); sin x = x for tiny x.

@@ -23,9 +23,10 @@
 //   to_quat's product (orient::detail::axis_rotation_product: the same products and sums in the
 //   same order) from the half-angles' sin and cos by orient's branch-free sincos
 //   (orient/detail/sincos.hpp), made canonical (w ≥ 0); so an element equals the scalar to_quat
-//   within a few ulps for double (tests/batch_angles_test.cpp measures it) and bit for bit for
-//   float, whose scalar to_quat takes the same sincos on these targets (but where the compiler
-//   contracts the two differently: tests/convert_speed_paths_test.cpp). Angles whose half lies
+//   bit for bit where that takes the same sincos (detail::sincos_lanes_preferred: float and
+//   double with GCC and Clang), except where the compiler contracts the two differently
+//   (tests/convert_speed_paths_test.cpp); elsewhere within a few ulps (tests/batch_angles_test.cpp
+//   measures it). Angles whose half lies
 //   outside sincos's range (|angle| > 2^22) or is not finite, and results with w = 0 exactly (the
 //   tie-break of canonical()), are recomputed by the scalar to_quat after the vector loop.
 // - to_euler and to_quat, other scalar types, and every type on baseline x86-64 (SSE2:

@@ -24,6 +24,15 @@ namespace orient {
 
 namespace detail {
 
+/// Whether to_quat(EulerAngles<T>) takes the half-angles' sin and cos from orient's sincos in
+/// lanes (sincos_lanes) rather than the C library's: float and double where the lanes are one
+/// vector evaluation (GCC, Clang); float where the compiler's own vectoriser carries the batch
+/// kernels (elsewhere: measured 23 against 25 ns with the lanes one at a time, ZYX).
+template<class T>
+inline constexpr bool sincos_lanes_preferred =
+    ((std::is_same_v<T, float> || std::is_same_v<T, double>)&&sincos_lanes_vectorised) ||
+    (std::is_same_v<T, float> && batch::detail::angle_kernels_vectorise<T>);
+
 /// The product u0 ⊗ u1 ⊗ u2 of the rotations about coordinate axes b0, b1, b2 (no two consecutive
 /// equal) by angles t0, t1, t2, each (sin(t/2)·e_b, cos(t/2)) as rotation_about makes it,
 /// multiplied as (u0 ⊗ u1) ⊗ u2 with the known zero components of the factors left out: in the
@@ -36,12 +45,11 @@ inline Quat<T> axis_rotation_product(Axis b0, const T& t0, Axis b1, const T& t1,
     using std::sin;
     const T h0 = t0 / T(2), h1 = t1 / T(2), h2 = t2 / T(2);
     T c0, s0, c1, s1, c2, s2;
-    if constexpr (std::is_same_v<T, float> && batch::detail::angle_kernels_vectorise<T>) {
-        // float: the three half-angles' sin and cos by orient's branch-free sincos, inline (the
-        // batch kernel's, so the two agree bit for bit; correctly rounded but within 2^−12 ulp of
-        // a tie): measured 23 against 25 ns (ZYX) and 23 against 31 ns (ZXZ) with the C
-        // library's sincosf. |h| beyond its range: the C library's. For double, orient's sincos
-        // measured slower than the C library's (50 against 42 ns for ZYX).
+    if constexpr (sincos_lanes_preferred<T>) {
+        // The three half-angles' sin and cos by orient's branch-free sincos in one vector
+        // evaluation (sincos_lanes): the batch kernel's values, so the two agree bit for bit,
+        // and faster than three calls of the C library's (measured in sincos_lanes' comment).
+        // |h| beyond its range: the C library's.
         const bool r0 = sincos_reduces(h0), r1 = sincos_reduces(h1), r2 = sincos_reduces(h2);
         if (r0 & r1 & r2) [[likely]] {
             const std::array<SinCos<T>, 4> u = sincos_lanes<T>({h0, h1, h2, T(0)});
@@ -90,9 +98,11 @@ inline Quat<T> three_axis_quat(const T& e0, const T& e1, const T& e2, Axis a0, A
 /// The quaternion of Euler angles, w ≥ 0. Every sequence (1 to 3 axes, either frame) is the
 /// product of rotations about coordinate axes in the order the convention states (three axes:
 /// detail::axis_rotation_product, the product with its zero terms left out). The half-angles'
-/// sin and cos: the C library's, except for three-axis float sequences on targets where orient's
-/// kernels vectorise (SSE4.1 and up, and non-x86), which take orient's sincos (correctly rounded
-/// but within 2^−12 ulp of a tie; faster there, and the batch kernel's, so the two agree).
+/// sin and cos of three-axis sequences, float and double: orient's sincos
+/// (orient/detail/sincos.hpp: float correctly rounded but within 2^−12 ulp of a tie, double within
+/// 0.81 ulp), in one vector evaluation with GCC and Clang (detail::sincos_lanes_preferred): faster
+/// than the C library's, and the batch kernel's, so the two agree. Otherwise, and for one- and
+/// two-axis sequences, the C library's.
 template<Scalar T>
 inline Quat<T> to_quat(const EulerAngles<T>& e) {
     const EulerSequence& s = e.sequence;

@@ -15,8 +15,10 @@
 //   form; orient/convert/quaternion_matrix.hpp: to_mat3 in SIMD lanes
 //   (orient/detail/quat_matrix_lanes.hpp) against quat_matrix_scaled, signed zeros included;
 // - orient/convert/euler.hpp: to_euler's three atan2 in lanes (atan2_rounded_lanes) against the
-//   three calls, in all 24 conventions, near and at gimbal lock too; float to_quat(EulerAngles)
-//   with orient's sincos against the batch kernel, which has always used it.
+//   three calls, in all 24 conventions, near and at gimbal lock too; to_quat(EulerAngles) with
+//   orient's sincos in lanes against the batch kernel, which has always used it;
+// - orient/interpolate.hpp: slerp's two polynomial weights in one two-lane evaluation
+//   (slerp_weight_pair) against two slerp_weight_polynomial calls.
 // Accuracy against 50-digit references is tested elsewhere (atan2_test.cpp, convert_test.cpp);
 // here only the equality of the two forms.
 #include "support/bits.hpp"
@@ -26,6 +28,7 @@
 #include <orient/detail/atan2.hpp>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -530,6 +533,30 @@ TYPED_TEST(MatrixLanes, LanesAreTheScalarForm) {
         EXPECT_EQ(mismatches, 0) << "of " << counted;
         EXPECT_GT(counted, 1000);
     }
+}
+
+// The two weights of Eberly's polynomial as one two-lane evaluation are the two scalar ones, over
+// the y and t slerp_polynomial gives them (y in [cos(π/4) − 1, 0], t in [0, 1]), their ends, and
+// t outside [0, 1] (slerp_fast extrapolates there).
+TEST(SlerpWeightPair, IsTwoScalarWeights) {
+    std::mt19937_64 rng(20261222);
+    std::uniform_real_distribution<double> ys(std::cos(0.7853981633974483) - 1, 0), ts(-1, 2);
+    std::vector<double> t_values = {0.0, 1.0, 0.5, 0.25, 0.75, -0.0, 1e-300, 1 - 1e-16};
+    for (int i = 0; i < orient::test::sweep_count(20000); ++i)
+        t_values.push_back(ts(rng));
+    std::size_t mismatches = 0;
+    for (const double t : t_values)
+        for (const double y : {ys(rng), ys(rng), 0.0, std::cos(0.7853981633974483) - 1}) {
+            const std::array<double, 2> pair = orient::detail::slerp_weight_pair(1.0 - t, t, y);
+            const double w0 = orient::detail::slerp_weight_polynomial(1.0 - t, y),
+                         w1 = orient::detail::slerp_weight_polynomial(t, y);
+            if (!(same_bits_unless_contracted(pair[0], w0) &&
+                  same_bits_unless_contracted(pair[1], w1)) &&
+                ++mismatches <= 10)
+                ADD_FAILURE() << "t = " << std::hexfloat << t << ", y = " << y << ": " << pair[0]
+                              << ", " << pair[1] << " vs " << w0 << ", " << w1;
+        }
+    EXPECT_EQ(mismatches, 0u);
 }
 
 } // namespace

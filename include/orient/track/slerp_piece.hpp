@@ -72,12 +72,12 @@ public:
             Quat<double> r;
             if (td <= 0.5) {
                 const double s = 2.0 * td;
-                r = d.wa * slerp_weight_polynomial(1.0 - s, d.y) +
-                    d.mid * slerp_weight_polynomial(s, d.y);
+                const std::array<double, 2> w = slerp_weight_pair(1.0 - s, s, d.y);
+                r = d.wa * w[0] + d.mid * w[1];
             } else {
                 const double s = 2.0 * td - 1.0;
-                r = d.mid * slerp_weight_polynomial(1.0 - s, d.y) +
-                    d.we * slerp_weight_polynomial(s, d.y);
+                const std::array<double, 2> w = slerp_weight_pair(1.0 - s, s, d.y);
+                r = d.mid * w[0] + d.we * w[1];
             }
             return Quat<float>::from_xyzw(float(r.x), float(r.y), float(r.z), float(r.w));
         } else {

@@ -98,6 +98,48 @@ interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const
     }
 }
 
+#if defined(__GNUC__)
+#define ORIENT_BATCH_FLATTEN [[gnu::flatten]]
+#else
+#define ORIENT_BATCH_FLATTEN
+#endif
+
+/// The scalar types for which interpolate_each and interpolate_components_each flatten: float and
+/// double (flattening a multiprecision type's slerp inlines its whole arithmetic: minutes of
+/// compilation).
+template<class T>
+inline constexpr bool flatten_each = std::is_same_v<T, float> || std::is_same_v<T, double>;
+
+/// o[i] = element(a[i], b[i]) (t[i] per pair where t is not null) over [0, n), element by element,
+/// for the element types that are not vectorised (the accurate slerp). Flattened, every call in
+/// it inlined: GCC left orient::slerp and its polynomial out of line in the kernels' loops (float
+/// 21.1 ns per element against a caller's own loop's 15.5; flattened 15.5, structure of arrays
+/// 23.9 → 19.8, N = 65536, AVX2). SlerpElement's functions are plain inline for this: always_inline
+/// ones made GCC take orient::slerp as "not inlinable" into them.
+template<Scalar T, template<class> class Element>
+ORIENT_BATCH_FLATTEN void interpolate_each(const Quat<T>* a, const Quat<T>* b, const T* t,
+                                           const Element<T>& element, std::size_t n, Quat<T>* o) {
+    if (t) {
+        for (std::size_t i = 0; i < n; ++i)
+            o[i] = Element<T>::at(a[i], b[i], t[i]);
+    } else {
+        for (std::size_t i = 0; i < n; ++i)
+            o[i] = element(a[i], b[i]);
+    }
+}
+
+/// interpolate_components, flattened as interpolate_each (for the structure-of-arrays form).
+template<Scalar T, template<class> class Element>
+ORIENT_BATCH_FLATTEN void
+interpolate_components_each(const T* ax, const T* ay, const T* az, const T* aw, const T* bx,
+                            const T* by, const T* bz, const T* bw, const T* pt,
+                            const Element<T>& element, std::size_t n, T* ox, T* oy, T* oz, T* ow) {
+    interpolate_components<T, Element>(ax, ay, az, aw, bx, by, bz, bw, pt, element, n, ox, oy, oz,
+                                       ow);
+}
+
+#undef ORIENT_BATCH_FLATTEN
+
 /// Whether an element type's array-of-structures form goes through blocks (orient/batch/
 /// blocks.hpp): the vectorised ones (not the accurate slerp, which is scalar per element anyway).
 template<template<class> class Element>
@@ -137,6 +179,8 @@ inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
                                                        qo.x, qo.y, qo.z, qo.w);
                     qo.store(o + b, m);
                 });
+            } else if constexpr (!interpolate_in_blocks<Element> && flatten_each<T>) {
+                interpolate_each<T, Element>(fa, fb, ft, element, n, o);
             } else if (ft) {
                 ORIENT_BATCH_INDEPENDENT
                 for (std::size_t i = 0; i < n; ++i)
@@ -166,9 +210,14 @@ inline void interpolate_soa(std::string_view call, const QuatSoA<const T>& a,
     run_writing(
         policy, a.size(), elements_per_thread<Element>, stream,
         [=](std::size_t i, std::size_t n, T* rx, T* ry, T* rz, T* rw) {
-            interpolate_components<T, Element>(ax + i, ay + i, az + i, aw + i, bx + i, by + i,
-                                               bz + i, bw + i, t.values ? t.values + i : nullptr,
-                                               element, n, rx, ry, rz, rw);
+            const T* pt = t.values ? t.values + i : nullptr;
+            if constexpr (interpolate_in_blocks<Element> || !flatten_each<T>)
+                interpolate_components<T, Element>(ax + i, ay + i, az + i, aw + i, bx + i, by + i,
+                                                   bz + i, bw + i, pt, element, n, rx, ry, rz, rw);
+            else
+                interpolate_components_each<T, Element>(ax + i, ay + i, az + i, aw + i, bx + i,
+                                                        by + i, bz + i, bw + i, pt, element, n, rx,
+                                                        ry, rz, rw);
         },
         ox, oy, oz, ow);
 }
@@ -239,12 +288,8 @@ template<Scalar T>
 struct SlerpElement {
     T t;
     explicit SlerpElement(T t_) : t(t_) {}
-    ORIENT_BATCH_ALWAYS_INLINE static Quat<T> at(const Quat<T>& a, const Quat<T>& b, T t) {
-        return orient::slerp(a, b, t);
-    }
-    ORIENT_BATCH_ALWAYS_INLINE Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const {
-        return at(a, b, t);
-    }
+    static Quat<T> at(const Quat<T>& a, const Quat<T>& b, T t) { return orient::slerp(a, b, t); }
+    Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const { return at(a, b, t); }
 };
 template<>
 inline constexpr std::size_t elements_per_thread<SlerpElement> = costly_elements_per_thread;

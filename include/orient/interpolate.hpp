@@ -269,7 +269,8 @@ inline T slerp_weight_polynomial(const T& t, const T& y) {
     return SlerpWeight<T>(t)(y);
 }
 
-/// Two lanes of T for slerp_weight_pair: GCC and Clang vector extensions, for float and double.
+/// Two lanes of T for slerp_weight_pair: GCC and Clang vector extensions, for double (the type
+/// every caller evaluates the polynomial in: float slerp, slerp_fast<double>, float track pieces).
 template<class T>
 struct WeightPairLanes {
     static constexpr bool available = false;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "../batch/always_inline.hpp"
+#include "../batch/multiply_add.hpp"
 #include "../batch/select.hpp"
 #include "../detail/quat_matrix_lanes.hpp"
 #include "../matrix.hpp"
@@ -106,24 +107,31 @@ ORIENT_BATCH_ALWAYS_INLINE T matrix_squared_norm(const Quat<T>& q) {
     return squared_norm(q);
 }
 
-/// The factor 2/|q|² taken as 2(2 − n2) near n2 = 1, written 4 − 2·n2: the same number (2·n2 is
-/// exact, and rounding commutes with the factor 2), one fused operation where FMA is available.
+/// The factor 2/|q|² taken as 2(2 − n2) near n2 = 1, written (−2)·n2 + 4: the same number
+/// fused or not (2·n2 is exact, and rounding commutes with the factor 2), one operation where
+/// the target has FMA.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE T near_unit_matrix_scale(const T& n2) {
-    return T(4) - T(2) * n2;
+    return batch::detail::multiply_add(T(-2), n2, T(4));
 }
 
 /// The rotation matrix of q from s = 2/|q|² (the homogeneous form): the products of q's
 /// components are formed first and scaled by s last (m01 = s·(xy − wz), m00 = 1 − s·(yy + zz)),
-/// so that they need not wait for s.
+/// so that they need not wait for s. Each "a·b + c" is batch::detail::multiply_add: fused on
+/// targets with FMA (x86-64 with -mfma, ARMv8), for float and double, where it is half the
+/// instructions and rounds once where the plain form rounds twice; two roundings elsewhere
+/// (README, "Floating-point contraction"). The scalar to_mat3, its SIMD lanes
+/// (orient/detail/quat_matrix_lanes.hpp) and the batch kernel all take this form, so they give
+/// the same bits on any one target.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE Mat3<T> quat_matrix_scaled(const Quat<T>& q, const T& s) {
-    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
-    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-    return Mat3<T>::from_rows(T(1) - s * (yy + zz), s * (xy - wz), s * (xz + wy), //
-                              s * (xy + wz), T(1) - s * (xx + zz), s * (yz - wx), //
-                              s * (xz - wy), s * (yz + wx), T(1) - s * (xx + yy));
+    constexpr auto fma = batch::detail::multiply_add<T>;
+    const T x = q.x, y = q.y, z = q.z, w = q.w;
+    const T wx = w * x, wy = w * y, wz = w * z;
+    return Mat3<T>::from_rows(
+        fma(-s, fma(y, y, z * z), T(1)), s * fma(x, y, -wz), s * fma(x, z, wy), //
+        s * fma(x, y, wz), fma(-s, fma(x, x, z * z), T(1)), s * fma(y, z, -wx), //
+        s * fma(x, z, -wy), s * fma(y, z, wx), fma(-s, x * x + y * y, T(1)));
 }
 
 } // namespace detail

@@ -4,11 +4,13 @@
 // tests/atan2_test.cpp.
 #include "support/orient_test.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -66,6 +68,44 @@ TYPED_TEST(WrapAngle, SafeSquareBoundsLieInsideTheirLimits) {
     EXPECT_EQ(std::frexp(lo, &e), T(0.5));
     EXPECT_EQ(std::frexp(hi, &e), T(0.5));
     EXPECT_TRUE(std::isfinite(4 * hi * hi));
+}
+
+// squared_norm_is_safe_for_branch decides on the bits what squared_norm_is_safe decides by
+// comparisons: the same answer at the range's ends and their neighbours, signed zeros,
+// subnormals, negative numbers, infinities, NaNs of either sign, and random bit patterns.
+TYPED_TEST(WrapAngle, SafeSquaresByBitsAgreeWithTheComparisons) {
+    using T = TypeParam;
+    using L = std::numeric_limits<T>;
+    using Bits = orient::detail::BitsOf<T>;
+    const T lo = orient::detail::SafeSquares<T>::lo(), hi = orient::detail::SafeSquares<T>::hi();
+    const T first = T(4) * (lo * lo), last = hi * hi;
+    std::vector<T> v = {T(0),
+                        -T(0),
+                        T(1),
+                        T(-1),
+                        L::min(),
+                        L::denorm_min(),
+                        L::max(),
+                        -L::max(),
+                        L::infinity(),
+                        -L::infinity(),
+                        L::quiet_NaN(),
+                        -L::quiet_NaN(),
+                        L::signaling_NaN()};
+    for (const T e : {first, last})
+        for (const T d : {e, -e})
+            v.insert(v.end(),
+                     {d, std::nextafter(d, L::infinity()), std::nextafter(d, -L::infinity())});
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 100000; ++i)
+        v.push_back(std::bit_cast<T>(static_cast<Bits>(rng())));
+    int seen_safe = 0;
+    for (const T n2 : v) {
+        const bool want = orient::detail::squared_norm_is_safe(n2);
+        seen_safe += want;
+        EXPECT_EQ(orient::detail::squared_norm_is_safe_for_branch(n2), want) << std::hexfloat << n2;
+    }
+    EXPECT_GT(seen_safe, 100) << "the sample reaches into the safe range";
 }
 
 } // namespace

@@ -24,7 +24,9 @@
 #include "vector.hpp"
 
 #include <array>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 namespace orient {
@@ -184,14 +186,25 @@ inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
         // Every return is a store of lanes (a, ±b, the blend normalised): returned from lanes
         // and from scalars, the result would be taken apart into components and put together
         // again.
+        //
+        // The ends are tested together, after everything that does not depend on them, and on
+        // t's bits (t = ±0: no bit but the sign; t = 1: the bits of 1), and |n|² is checked on
+        // its bits too (squared_norm_is_safe_for_branch): the floating-point unit bounds this
+        // code, and the tests then run in the integer unit. Where t is loop-invariant the
+        // compiler also takes the end tests and 1 − t out of the loop. Measured, 65536 pairs at
+        // one t: float 3.16 → 2.73 ns per element, double 3.76 → 3.39–3.45.
         using L = detail::QuatLanes<T>;
+        using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
         const L la = L::load(a), lb = L::load(b);
-        if (t == T(0)) return la.store();
-        const T tb = weight_of_b((la * lb).ordered_sum());
-        if (t == T(1)) return (lb * L::broadcast(tb)).store(); // ±b exactly
-        const L n = la * L::broadcast(T(1) - t) + lb * L::broadcast(tb);
+        const L wa = L::broadcast(T(1) - t);
+        const L lbt = lb * L::broadcast(weight_of_b((la * lb).ordered_sum())); // ±t·b
+        const Bits tbits = std::bit_cast<Bits>(t);
+        const bool at_a = Bits(tbits << 1) == 0, at_b = tbits == std::bit_cast<Bits>(T(1));
+        if (at_a | at_b) [[unlikely]]
+            return (at_a ? la : lbt).store(); // a, or ±b exactly
+        const L n = la * wa + lbt;
         const T n2 = (n * n).pairwise_sum();
-        if (!detail::squared_norm_is_safe(n2)) [[unlikely]]
+        if (!detail::squared_norm_is_safe_for_branch(n2)) [[unlikely]]
             return detail::nlerp_rare(a, b, t, path);
         return (n / L::broadcast_sqrt(n2)).store();
     } else {

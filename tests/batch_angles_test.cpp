@@ -329,6 +329,13 @@ std::vector<std::array<T, 3>> test_euler_angles(const EulerSequence& s, std::siz
     return v;
 }
 
+/// Whether the scalar to_quat(EulerAngles) takes the batch kernel's sincos in lanes, so that the
+/// two agree bit for bit (where the compiler cannot contract either differently).
+template<class T>
+constexpr bool kernel_is_the_scalar =
+    orient::detail::sincos_lanes_preferred<T>&& orient::batch::detail::euler_vectorised<T> &&
+    !orient::test::fp_contraction_possible;
+
 TYPED_TEST(BatchAngles, EulerToQuatMatchesScalarInEverySequence) {
     using T = TypeParam;
     using orient::test::Ref;
@@ -350,7 +357,9 @@ TYPED_TEST(BatchAngles, EulerToQuatMatchesScalarInEverySequence) {
             const bool scalar_path = beyond_sincos(a[0]) || beyond_sincos(a[1]) ||
                                      beyond_sincos(a[2]) || out[i].w == T(0);
             const Quat<T> want = orient::to_quat(orient::EulerAngles<T>(s, a));
-            worst = std::max(worst, expect_quat_matches(out[i], want, scalar_path, "euler", i));
+            worst = std::max(worst, expect_quat_matches(out[i], want,
+                                                        scalar_path || kernel_is_the_scalar<T>,
+                                                        "euler", i));
             // The two layouts run the same kernel: the same bits.
             EXPECT_TRUE(same_bits(Quat<T>::from_xyzw(x[i], y[i], z[i], w[i]), out[i]))
                 << s << " SoA element " << i;

@@ -168,16 +168,12 @@ TEST(Atan2Forms, NonnegativeIndexedIsTheSelectForm) {
     EXPECT_GT(counted, 1000);
 }
 
-/// a and b the same bits, or, where a·b + c may be contracted
-/// (orient::test::fp_contraction_possible), within 4 ulp of the larger: there the compiler fuses
-/// the two paths' terms differently (measured with -march=native: up to 2 ulp in the axis).
+/// a and b the same bits, or, where a·b + c may be contracted, within 4 ulp of the larger: there
+/// the compiler fuses the two paths' terms differently (measured with -march=native: up to 2 ulp
+/// in the axis).
 template<class T>
 bool same_bits_unless_contracted(T a, T b) {
-    if (!orient::test::fp_contraction_possible || std::isnan(a) || std::isnan(b))
-        return same_bits(a, b);
-    using std::abs;
-    const T m = std::max(abs(a), abs(b));
-    return abs(a - b) <= T(4) * (std::nextafter(m, std::numeric_limits<T>::infinity()) - m);
+    return orient::test::same_bits_unless_contracted(a, b, 4);
 }
 
 template<class T>

@@ -135,11 +135,7 @@ TYPED_TEST(SinCos, VectorFormEqualsScalarForm) {
 TYPED_TEST(SinCos, LanesEqualTheScalarForm) {
     using T = TypeParam;
     const auto inputs = sincos_inputs<T>(orient::test::sweep_count(20000));
-    const auto agree = [](T a, T b) {
-        if (!orient::test::fp_contraction_possible) return same_bits(a, b);
-        const T m = std::max(std::abs(a), std::abs(b));
-        return std::abs(a - b) <= std::nextafter(m, std::numeric_limits<T>::infinity()) - m;
-    };
+    const auto agree = [](T a, T b) { return orient::test::same_bits_unless_contracted(a, b, 1); };
     std::size_t mismatches = 0;
     for (std::size_t i = 0; i + 4 <= inputs.size(); i += 3) { // overlapping groups: every lane
         const std::array<T, 4> x = {inputs[i], inputs[i + 1], inputs[i + 2], inputs[i + 3]};

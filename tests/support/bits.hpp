@@ -5,6 +5,7 @@
 
 #include "orient_test.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -39,6 +40,17 @@ bool same_bits(const Quat<T>& a, const Quat<T>& b) {
 template<class T>
 bool same_bits(const Vec3<T>& a, const Vec3<T>& b) {
     return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
+
+/// a and b the same bits (same_bits), or, where a·b + c may be contracted
+/// (fp_contraction_possible) and neither is NaN, within `ulps` units in the last place of the
+/// larger magnitude: there the compiler may fuse two paths' terms differently.
+template<class T>
+bool same_bits_unless_contracted(T a, T b, int ulps) {
+    if (!fp_contraction_possible || std::isnan(a) || std::isnan(b)) return same_bits(a, b);
+    using std::abs;
+    const T m = std::max(abs(a), abs(b));
+    return abs(a - b) <= T(ulps) * (std::nextafter(m, std::numeric_limits<T>::infinity()) - m);
 }
 
 /// The distance from x to the exact value r in units of the last place of T at r.

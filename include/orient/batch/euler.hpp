@@ -26,9 +26,9 @@
 //   bit for bit where that takes the same sincos (detail::sincos_lanes_preferred: float and
 //   double with GCC and Clang), except where the compiler contracts the two differently
 //   (tests/convert_speed_paths_test.cpp); elsewhere within a few ulps (tests/batch_angles_test.cpp
-//   measures it). Angles whose half lies
-//   outside sincos's range (|angle| > 2^22) or is not finite, and results with w = 0 exactly (the
-//   tie-break of canonical()), are recomputed by the scalar to_quat after the vector loop.
+//   measures it). Angles whose half lies outside sincos's range (|angle| > 2^22) or is not
+//   finite, and results with w = 0 exactly (the tie-break of canonical()), are recomputed by the
+//   scalar to_quat after the vector loop.
 // - to_euler and to_quat, other scalar types, and every type on baseline x86-64 (SSE2:
 //   orient/batch/vector_target.hpp): the scalar functions element by element, equal to them bit
 //   for bit.

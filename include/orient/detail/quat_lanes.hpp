@@ -73,6 +73,17 @@ struct QuatLanes<float> {
     }
 };
 
+/// ((x + y) + z) + w of the halves (x, y) and (z, w).
+inline double ordered_sum_of_halves(__m128d xy, __m128d zw) {
+    return ((_mm_cvtsd_f64(xy) + _mm_cvtsd_f64(_mm_unpackhi_pd(xy, xy))) + _mm_cvtsd_f64(zw)) +
+           _mm_cvtsd_f64(_mm_unpackhi_pd(zw, zw));
+}
+/// (x + z) + (y + w) of the halves (x, y) and (z, w).
+inline double pairwise_sum_of_halves(__m128d xy, __m128d zw) {
+    const __m128d s = _mm_add_pd(xy, zw);
+    return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+}
+
 /// Four doubles: one AVX register, or two SSE2 halves (x, y) and (z, w).
 template<>
 struct QuatLanes<double> {
@@ -103,14 +114,11 @@ struct QuatLanes<double> {
     }
     /// ((x + y) + z) + w: orient::dot's order.
     double ordered_sum() const {
-        const __m128d xy = _mm256_castpd256_pd128(v), zw = _mm256_extractf128_pd(v, 1);
-        return ((_mm_cvtsd_f64(xy) + _mm_cvtsd_f64(_mm_unpackhi_pd(xy, xy))) + _mm_cvtsd_f64(zw)) +
-               _mm_cvtsd_f64(_mm_unpackhi_pd(zw, zw));
+        return ordered_sum_of_halves(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
     }
     /// (x + z) + (y + w).
     double pairwise_sum() const {
-        const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
-        return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+        return pairwise_sum_of_halves(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
     }
 #else
     __m128d xy, zw;
@@ -141,13 +149,11 @@ struct QuatLanes<double> {
     }
     /// ((x + y) + z) + w: orient::dot's order.
     double ordered_sum() const {
-        return ((_mm_cvtsd_f64(xy) + _mm_cvtsd_f64(_mm_unpackhi_pd(xy, xy))) + _mm_cvtsd_f64(zw)) +
-               _mm_cvtsd_f64(_mm_unpackhi_pd(zw, zw));
+        return ordered_sum_of_halves(xy, zw);
     }
     /// (x + z) + (y + w).
     double pairwise_sum() const {
-        const __m128d s = _mm_add_pd(xy, zw);
-        return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+        return pairwise_sum_of_halves(xy, zw);
     }
 #endif
 };

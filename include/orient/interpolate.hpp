@@ -227,10 +227,13 @@ namespace detail {
 /// long double, checked on 2000 × 2000): μ = 0.152707256669273575, maximum error 1.86e-9.
 /// Evaluated in y = x − 1 as w = Σ_{k=0}^{7} e_k y^k, e_k = a_k (the last times 1 + μ): the
 /// coefficients depend on t only, so they are formed once per t (once per batch in the batch
-/// kernels, orient/batch/interpolate.hpp) and each y costs seven multiply-adds by Horner's rule,
-/// half the multiplications of the nested form t·(1 + c₁y(1 + c₂y(…))). For t ∈ [0, 1] and y ≤ 0
-/// every term a_k y^k is ≥ 0, so Horner's rule adds without cancellation. Exact where the series
-/// terminates: t = 0 gives 0 and t = 1 gives 1 (a_1 = 0), for every y.
+/// kernels, orient/batch/interpolate.hpp) and each y costs seven multiply-adds (Horner's rule in
+/// the batch kernels, Estrin's scheme with two more multiplications in scalar code: see
+/// operator()), half the multiplications of the nested form t·(1 + c₁y(1 + c₂y(…))). For
+/// t ∈ [0, 1] and y ≤ 0 every term a_k y^k is ≥ 0, so either order adds without cancellation (the
+/// two differ by at most 1.6 ε relative in double, measured over 10^6 pairs (t, y), with the same
+/// signed zeros). Exact where the series terminates: t = 0 gives 0 and t = 1 gives 1 (a_1 = 0),
+/// for every y.
 /// V: T, or (slerp_weight_pair) two lanes of T evaluated as one vector, each lane rounding as T
 /// does.
 template<Scalar T, class V = T>
@@ -248,31 +251,32 @@ struct SlerpWeight {
             e[k] = e[k - 1] * (k == 7 ? c * one_plus_mu : c);
         }
     }
-    /// The weight at y, every operation rounded on its own (as in every scalar function).
-    ORIENT_BATCH_ALWAYS_INLINE V operator()(const T& y) const { return horner<false>(y); }
-    /// The weight at y with each Horner step one batch::detail::multiply_add (fused where the
-    /// target has FMA): for the batch kernels (V = T only).
-    ORIENT_BATCH_ALWAYS_INLINE V fused(const T& y) const { return horner<true>(y); }
-
-private:
-    template<bool Fused>
-    ORIENT_BATCH_ALWAYS_INLINE static V step(const V& r, const T& y, const V& c) {
-        if constexpr (Fused)
-            return batch::detail::multiply_add(r, y, c);
-        else
-            return r * y + c;
+    /// The weight at y, every operation rounded on its own (as in every scalar function), by
+    /// Estrin's scheme: (e0 + e1·y) + (e2 + e3·y)·y² + ((e4 + e5·y) + (e6 + e7·y)·y²)·y⁴, three
+    /// dependent multiply-adds where Horner's rule chains seven, for scalar code whose speed is the
+    /// chain's latency (measured, 65536 samples: a 100-key path at sorted times, float, 45.3–45.8
+    /// → 39.8–41.1 ns per pose; slerp_fast double 14.2 → 13.0 ns; the slerp and track loops
+    /// within ±2 %). Every term is ≥ 0 here too.
+    ORIENT_BATCH_ALWAYS_INLINE V operator()(const T& y) const {
+        const T y2 = y * y, y4 = y2 * y2;
+        const V p01 = e[1] * y + e[0], p23 = e[3] * y + e[2];
+        const V p45 = e[5] * y + e[4], p67 = e[7] * y + e[6];
+        return (p67 * y2 + p45) * y4 + (p23 * y2 + p01);
     }
-    // Written out: as a loop, GCC 12 does not unroll it (with std::fma inside), and the batch
-    // kernels' loops then do not vectorise.
-    template<bool Fused>
-    ORIENT_BATCH_ALWAYS_INLINE V horner(const T& y) const {
-        V r = step<Fused>(e[7], y, e[6]);
-        r = step<Fused>(r, y, e[5]);
-        r = step<Fused>(r, y, e[4]);
-        r = step<Fused>(r, y, e[3]);
-        r = step<Fused>(r, y, e[2]);
-        r = step<Fused>(r, y, e[1]);
-        return step<Fused>(r, y, e[0]);
+    /// The weight at y by Horner's rule, each step one batch::detail::multiply_add (fused where
+    /// the target has FMA): for the batch kernels (V = T only), whose speed is their operation
+    /// count (Estrin's two extra multiplications measured 1–4 % slower there).
+    ORIENT_BATCH_ALWAYS_INLINE V fused(const T& y) const {
+        constexpr auto fma = batch::detail::multiply_add<T>;
+        // Written out: as a loop, GCC 12 does not unroll it (with std::fma inside), and the batch
+        // kernels' loops then do not vectorise.
+        V r = fma(e[7], y, e[6]);
+        r = fma(r, y, e[5]);
+        r = fma(r, y, e[4]);
+        r = fma(r, y, e[3]);
+        r = fma(r, y, e[2]);
+        r = fma(r, y, e[1]);
+        return fma(r, y, e[0]);
     }
 };
 

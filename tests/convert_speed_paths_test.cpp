@@ -531,6 +531,64 @@ TYPED_TEST(MatrixLanes, LanesAreTheScalarForm) {
     }
 }
 
+template<class T>
+class MatrixToQuatLanes : public ::testing::Test {};
+TYPED_TEST_SUITE(MatrixToQuatLanes, Builtins);
+
+// to_quat(Mat3)'s SIMD form (orient/detail/matrix_quat_lanes.hpp: SSE4.1 for float, AVX2 for
+// double) gives detail::matrix_quat_scalar's bits: random rotations and slightly non-orthogonal
+// matrices, half turns about every axis and diagonal (w = 0: the rare path), ties between
+// diagonal elements (the candidate choice), signed zeros, NaN, huge and tiny elements. (Where
+// the compiler may fuse the scalar form, within 4 ulp.)
+TYPED_TEST(MatrixToQuatLanes, LanesAreTheScalarForm) {
+    using T = TypeParam;
+    if constexpr (!orient::detail::matrix_quat_lanes_available<T>) {
+        GTEST_SKIP() << "no SIMD form of to_quat(Mat3) on this target";
+    } else {
+        std::mt19937_64 rng(82);
+        std::normal_distribution<double> gauss;
+        std::vector<orient::Mat3<T>> ms;
+        for (int i = 0; i < orient::test::sweep_count(20000); ++i) {
+            const Quat<T> q = orient::normalize(
+                Quat<T>::from_xyzw(T(gauss(rng)), T(gauss(rng)), T(gauss(rng)), T(gauss(rng))));
+            orient::Mat3<T> m = orient::to_mat3(q);
+            ms.push_back(m);
+            m(i % 3, (i / 3) % 3) += T(gauss(rng)) * T(1e-4); // not orthogonal
+            ms.push_back(m);
+        }
+        for (const Vec3<T>& axis : {Vec3<T>{1, 0, 0}, Vec3<T>{0, 1, 0}, Vec3<T>{0, 0, 1},
+                                    Vec3<T>{T(0.6), T(0.8), 0}, Vec3<T>{0, T(-0.6), T(0.8)}}) {
+            ms.push_back(orient::to_mat3(Quat<T>::from_scalar_vector(T(0), axis))); // half turn
+            ms.push_back(orient::to_mat3(Quat<T>::from_scalar_vector(T(0), -axis)));
+        }
+        for (const T a : {T(0), -T(0), T(1), T(-1), T(0.5)})
+            for (const T b : {T(0), -T(0), T(1), T(-1)}) {
+                orient::Mat3<T> m = orient::Mat3<T>::identity();
+                m(0, 0) = a, m(1, 1) = b, m(2, 2) = a, m(0, 1) = -T(0), m(2, 1) = b;
+                ms.push_back(m);
+            }
+        for (const T bad : {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity(),
+                            T(1e30), T(1e-30)}) {
+            orient::Mat3<T> m = orient::Mat3<T>::identity();
+            m(1, 2) = bad;
+            ms.push_back(m);
+            m = orient::Mat3<T>::identity() * bad;
+            ms.push_back(m);
+        }
+        int mismatches = 0;
+        for (const orient::Mat3<T>& m : ms) {
+            const Quat<T> got = orient::detail::matrix_quat_lanes(m),
+                          want = orient::detail::matrix_quat_scalar(m);
+            const bool same = same_bits_unless_contracted(got.x, want.x) &&
+                              same_bits_unless_contracted(got.y, want.y) &&
+                              same_bits_unless_contracted(got.z, want.z) &&
+                              same_bits_unless_contracted(got.w, want.w);
+            if (!same && ++mismatches <= 10) ADD_FAILURE() << m << ": " << got << " vs " << want;
+        }
+        EXPECT_EQ(mismatches, 0) << "of " << ms.size();
+    }
+}
+
 // The two weights of Eberly's polynomial as one two-lane evaluation are the two scalar ones, over
 // the y and t slerp_polynomial gives them (y in [cos(π/4) − 1, 0], t in [0, 1]), their ends, and
 // t outside [0, 1] (slerp_fast extrapolates there).

@@ -7,6 +7,7 @@
 #include "../batch/always_inline.hpp"
 #include "../batch/multiply_add.hpp"
 #include "../batch/select.hpp"
+#include "../detail/matrix_quat_lanes.hpp"
 #include "../detail/quat_matrix_lanes.hpp"
 #include "../matrix.hpp"
 #include "../quaternion.hpp"
@@ -187,32 +188,47 @@ inline Mat4<T> to_mat4(const Quat<T>& q) {
     return Mat4<T>::from_linear(to_mat3(q));
 }
 
+namespace detail {
+/// to_quat(Mat3) as scalar code for every type: the branch-free candidate, normalised by one
+/// reciprocal 1/|v|. detail::matrix_quat_lanes (orient/detail/matrix_quat_lanes.hpp) gives the
+/// same bits for float and double where the target has SSE4.1 / AVX2.
+template<Scalar T>
+inline Quat<T> matrix_quat_scalar(const Mat3<T>& m) {
+    using std::sqrt;
+    const Quat<T> v = matrix_quat_candidate_unsigned(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1),
+                                                     m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+    // |v|² is in [1, 16] for a rotation: normalised by one reciprocal 1/|v| (a common factor, so
+    // the rotation is as accurate as with x/|v|, one rounding per component), its sign the one
+    // that makes w > 0. w = 0 (the tie-break of `canonical`) and anything else (NaN, huge or tiny
+    // elements) go through matrix_quat_rare.
+    const T n2 = dot(v, v);
+    if (squared_norm_is_safe(n2) && v.w != T(0)) [[likely]] {
+        // A plain condition, which the compiler turns into a floating-point blend: the bit-mask
+        // select would take the factor through the integer registers, on the critical path.
+        const T f = T(1) / sqrt(n2);
+        return v * (v.w < T(0) ? -f : f);
+    }
+    return matrix_quat_rare(v);
+}
+} // namespace detail
+
 /// The unit quaternion (w ≥ 0, tie-break of `canonical`) of a rotation matrix, by the
 /// largest-component method (Shepperd 1978) in Markley's normalised form: of w², x², y², z², the
 /// largest is read from the diagonal, the other three from off-diagonal sums and differences,
 /// and the 4-vector is normalised; nothing is divided by a small number, so it is accurate near
-/// 180° where the lecture's `x = (m23 − m32)/4w` fails.
+/// 180° where the lecture's `x = (m23 − m32)/4w` fails. float and double compute it in SIMD
+/// registers where the target has SSE4.1 / AVX2 (detail::matrix_quat_lanes, the same numbers as
+/// detail::matrix_quat_scalar).
 /// Precondition: m is a rotation (orthonormal, det +1). For other matrices the result is the
 /// quaternion of some nearby rotation, not the nearest; use `nearest_rotation`
 /// (orient/toolkit/nearest_rotation.hpp) or
 /// `checked::to_quat` for matrices that are not rotations to rounding.
 template<Scalar T>
 inline Quat<T> to_quat(const Mat3<T>& m) {
-    using std::sqrt;
-    const Quat<T> v = detail::matrix_quat_candidate_unsigned(
-        m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
-    // |v|² is in [1, 16] for a rotation: normalised by one reciprocal 1/|v| (a common factor, so
-    // the rotation is as accurate as with x/|v|, one rounding per component), its sign the one
-    // that makes w > 0. w = 0 (the tie-break of `canonical`) and anything else (NaN, huge or tiny
-    // elements) go through detail::matrix_quat_rare.
-    const T n2 = dot(v, v);
-    if (detail::squared_norm_is_safe(n2) && v.w != T(0)) [[likely]] {
-        // A plain condition, which the compiler turns into a floating-point blend: the bit-mask
-        // select would take the factor through the integer registers, on the critical path.
-        const T f = T(1) / sqrt(n2);
-        return v * (v.w < T(0) ? -f : f);
-    }
-    return detail::matrix_quat_rare(v);
+    if constexpr (detail::matrix_quat_lanes_available<T>)
+        return detail::matrix_quat_lanes(m);
+    else
+        return detail::matrix_quat_scalar(m);
 }
 
 /// The quaternion of a 4×4 matrix's rotation block. Precondition: the upper-left 3×3 is a

@@ -194,7 +194,7 @@ inline Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, const T& t,
         // compiler also takes the end tests and 1 − t out of the loop. Measured, 65536 pairs at
         // one t: float 3.16 → 2.73 ns per element, double 3.76 → 3.39–3.45.
         using L = detail::QuatLanes<T>;
-        using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+        using Bits = detail::BitsOf<T>;
         const L la = L::load(a), lb = L::load(b);
         const L wa = L::broadcast(T(1) - t);
         const L lbt = lb * L::broadcast(weight_of_b((la * lb).ordered_sum())); // ±t·b

@@ -162,6 +162,10 @@ inline bool squared_norm_is_safe(const T& n2) {
     return n2 >= T(4) * (lo * lo) && n2 <= hi * hi;
 }
 
+/// The unsigned integer of T's width (float, double): for decisions on a number's bits.
+template<class T>
+using BitsOf = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+
 /// squared_norm_is_safe(n2), for a branch in scalar code. For float and double it is decided on
 /// n2's bits: the same answer for every n2, signed zeros, infinities and NaNs included (the bits
 /// of non-negative floating-point numbers order as their values; −0, negative numbers and NaNs
@@ -172,7 +176,7 @@ inline bool squared_norm_is_safe(const T& n2) {
 template<Scalar T>
 inline bool squared_norm_is_safe_for_branch(const T& n2) {
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-        using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+        using Bits = BitsOf<T>;
         const T lo = SafeSquares<T>::lo(), hi = SafeSquares<T>::hi();
         const Bits first = std::bit_cast<Bits>(T(4) * (lo * lo)),
                    last = std::bit_cast<Bits>(hi * hi);

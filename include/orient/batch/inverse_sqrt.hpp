@@ -29,7 +29,7 @@ namespace orient::batch::detail {
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE T inverse_sqrt(const T& x) {
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-        using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+        using Bits = orient::detail::BitsOf<T>;
         constexpr Bits magic =
             std::is_same_v<T, float> ? Bits(0x5f375a86u) : Bits(0x5fe6eb50c7b537a9ull);
         constexpr int steps = std::is_same_v<T, float> ? 2 : 3;

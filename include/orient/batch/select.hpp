@@ -21,7 +21,7 @@ namespace orient::batch::detail {
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE T select(bool c, const T& a, const T& b) {
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-        using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+        using Bits = orient::detail::BitsOf<T>;
         const Bits mask = Bits(0) - static_cast<Bits>(c); // all ones when c
         return std::bit_cast<T>(
             static_cast<Bits>((std::bit_cast<Bits>(a) & mask) | (std::bit_cast<Bits>(b) & ~mask)));

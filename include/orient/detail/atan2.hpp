@@ -53,10 +53,6 @@
 
 namespace orient::detail {
 
-/// The unsigned integer of T's width (float, double).
-template<class T>
-using BitsOf = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
-
 /// x with the last `bits` bits of its significand cleared (x's leading part, for exact products).
 template<class T>
 ORIENT_BATCH_ALWAYS_INLINE T clear_low_bits(T x, int bits) {

@@ -8,7 +8,8 @@
 //   atan2_nonnegative_float_method, indexed against their select forms;
 // - orient/convert/axis_angle.hpp: to_axis_angle (canonical(q)'s sign folded into the axis
 //   factor, w = ±0 too) against to_axis_angle of canonical(q), and q against −q; to_quat(AxisAngle)
-//   (w = |cos h|, the sign in the sine's factor) against canonical() of (axis·sin h, cos h);
+//   (w = |cos h|, the sign in the sine's factor) against canonical() of (axis·sin h, cos h), and
+//   its float SSE form (orient/detail/axis_angle_quat_lanes.hpp) against its scalar form;
 // - orient/quaternion.hpp: canonical's multiplication by copysign(1, w) against the sign flip by
 //   branches it replaces, signed zeros included;
 // - orient/interpolate.hpp: nlerp in SIMD lanes (orient/detail/quat_lanes.hpp) against its scalar
@@ -293,6 +294,56 @@ TYPED_TEST(AxisAngleFastPath, AxisAngleToQuatIsTheCanonicalProduct) {
             orient::canonical(Quat<T>::from_scalar_vector(std::cos(h), axis * std::sin(h)));
         const Quat<T> got = orient::to_quat(aa);
         EXPECT_TRUE(same_bits(got, want)) << "angle " << angle << ": " << got << " vs " << want;
+    }
+}
+
+// to_quat(AxisAngle<float>)'s SSE form (orient/detail/axis_angle_quat_lanes.hpp) gives
+// detail::axis_angle_quat_scalar's bits from the same sine and cosine: random unit and non-unit
+// axes, angles across many turns and at the sign changes of cos(θ/2), signed zeros, subnormal,
+// huge, infinite and NaN angles, NaN and infinite axis components. Only multiplications by ±s and
+// sign-bit operations: no contraction, so the bits are equal on every target.
+TYPED_TEST(AxisAngleFastPath, LanesAreTheScalarForm) {
+    using T = TypeParam;
+    if constexpr (!orient::detail::axis_angle_quat_lanes_available<T>) {
+        GTEST_SKIP() << "no SIMD form of to_quat(AxisAngle) for this type on this target";
+    } else {
+        constexpr T inf = std::numeric_limits<T>::infinity();
+        const T nan = std::numeric_limits<T>::quiet_NaN();
+        std::mt19937_64 rng(83);
+        std::normal_distribution<double> gauss;
+        std::uniform_real_distribution<double> uniform(-40, 40);
+        std::vector<T> angles;
+        for (int i = 0; i < orient::test::sweep_count(20000); ++i)
+            angles.push_back(T(uniform(rng)));
+        for (int k = -5; k <= 5; k += 2) {
+            const T a = T(k) * orient::pi<T>();
+            for (const T b : {a, std::nextafter(a, inf), std::nextafter(a, -inf)})
+                angles.push_back(b);
+        }
+        for (const T a : {T(0), -T(0), std::numeric_limits<T>::denorm_min(), T(-1e-40), T(1e30),
+                          T(-3e7), inf, -inf, nan, -nan})
+            angles.push_back(a);
+        std::vector<Vec3<T>> axes;
+        for (int i = 0; i < 8; ++i) {
+            const Vec3<T> v(T(gauss(rng)), T(gauss(rng)), T(gauss(rng)));
+            axes.push_back(orient::normalized(v)), axes.push_back(v); // unit and not
+        }
+        for (const Vec3<T>& v : {Vec3<T>{0, 0, 0}, Vec3<T>{-T(0), T(0), -T(0)}, Vec3<T>{nan, 0, 1},
+                                 Vec3<T>{0, inf, 0}, Vec3<T>{1, 0, -inf}})
+            axes.push_back(v);
+        int mismatches = 0, checked = 0;
+        for (const T angle : angles)
+            for (const Vec3<T>& axis : axes) {
+                const orient::AxisAngle<T> aa{axis, angle};
+                const T h = angle / T(2), s = std::sin(h), c = std::cos(h);
+                const Quat<T> got = orient::detail::axis_angle_quat_lanes(aa, s, c),
+                              want = orient::detail::axis_angle_quat_scalar(aa, s, c);
+                ++checked;
+                if (!same_bits(got, want) && ++mismatches <= 10)
+                    ADD_FAILURE() << "axis " << axis << ", angle " << angle << ": " << got << " vs "
+                                  << want;
+            }
+        EXPECT_EQ(mismatches, 0) << "of " << checked;
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include "../axis_angle.hpp"
 #include "../detail/atan2.hpp"
+#include "../detail/axis_angle_quat_lanes.hpp"
 #include "../euler.hpp"
 #include "../quaternion.hpp"
 
@@ -14,25 +15,40 @@
 
 namespace orient {
 
-/// The quaternion ±(sin(θ/2)·axis, cos(θ/2)), sign chosen so that w ≥ 0 (a conversion's output
-/// rule; `rotation_about` keeps the raw sign). Precondition: the axis is unit length (for a
-/// non-unit axis the result is not unit; `checked::to_quat` normalises and validates).
+namespace detail {
+
+/// to_quat(aa)'s arithmetic from s = sin(aa.angle/2) and c = cos(aa.angle/2) (the form of every
+/// type and target; detail::axis_angle_quat_lanes, the same bits, replaces it where it exists).
 template<Scalar T>
-inline Quat<T> to_quat(const AxisAngle<T>& aa) {
-    using std::cos;
-    using std::sin;
-    const T h = aa.angle / T(2);
+inline Quat<T> axis_angle_quat_scalar(const AxisAngle<T>& aa, const T& s, const T& c) {
     if constexpr (std::is_floating_point_v<T>) {
         // canonical() without its test: cos(h) of a float or double h is never 0 (nor −0), so
         // the sign rule is w = |cos h| and the vector part's factor sin(h)·sign(cos h), the same
         // bits as canonical's q·(±1); no branch on the sign, which varies with the angle.
         using std::abs;
         using std::copysign;
-        const T c = cos(h);
-        return Quat<T>::from_scalar_vector(abs(c), aa.axis * (sin(h) * copysign(T(1), c)));
+        return Quat<T>::from_scalar_vector(abs(c), aa.axis * (s * copysign(T(1), c)));
     } else {
-        return canonical(Quat<T>::from_scalar_vector(cos(h), aa.axis * sin(h)));
+        return canonical(Quat<T>::from_scalar_vector(c, aa.axis * s));
     }
+}
+
+} // namespace detail
+
+/// The quaternion ±(sin(θ/2)·axis, cos(θ/2)), sign chosen so that w ≥ 0 (a conversion's output
+/// rule; `rotation_about` keeps the raw sign). Precondition: the axis is unit length (for a
+/// non-unit axis the result is not unit; `checked::to_quat` normalises and validates). A NaN or
+/// infinite angle gives NaN components.
+template<Scalar T>
+inline Quat<T> to_quat(const AxisAngle<T>& aa) {
+    using std::cos;
+    using std::sin;
+    const T h = aa.angle / T(2);
+    const T c = cos(h), s = sin(h);
+    if constexpr (detail::axis_angle_quat_lanes_available<T>)
+        return detail::axis_angle_quat_lanes(aa, s, c);
+    else
+        return detail::axis_angle_quat_scalar(aa, s, c);
 }
 
 /// The rotation by `angle` radians about the coordinate axis `a`: exactly (sin(θ/2)·e_a, cos(θ/2)),

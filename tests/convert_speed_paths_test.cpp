@@ -11,7 +11,8 @@
 //   (w = |cos h|, the sign in the sine's factor) against canonical() of (axis·sin h, cos h), and
 //   its float SSE form (orient/detail/axis_angle_quat_lanes.hpp) against its scalar form;
 // - orient/quaternion.hpp: canonical's multiplication by copysign(1, w) against the sign flip by
-//   branches it replaces, signed zeros included;
+//   branches it replaces, signed zeros included, and detail::canonical_sign (the batch
+//   to_quat(Mat3)'s sign, by selects) against the same branches;
 // - orient/interpolate.hpp: nlerp in SIMD lanes (orient/detail/quat_lanes.hpp) against its scalar
 //   form; orient/convert/quaternion_matrix.hpp: to_mat3 in SIMD lanes
 //   (orient/detail/quat_matrix_lanes.hpp) against quat_matrix_scaled, signed zeros included;
@@ -228,17 +229,15 @@ TYPED_TEST(AxisAngleFastPath, SignOfWInTheFactorIsTheCanonicalForm) {
 /// canonical as it was written before its common case became q·copysign(1, w): the sign flip
 /// decided by branches.
 template<class T>
+bool canonical_flips_by_branches(const Quat<T>& q) {
+    if (q.w != T(0)) return q.w < T(0);
+    if (q.x != T(0)) return q.x < T(0);
+    if (q.y != T(0)) return q.y < T(0);
+    return q.z < T(0);
+}
+template<class T>
 Quat<T> canonical_by_branches(const Quat<T>& q) {
-    bool flip;
-    if (q.w != T(0))
-        flip = q.w < T(0);
-    else if (q.x != T(0))
-        flip = q.x < T(0);
-    else if (q.y != T(0))
-        flip = q.y < T(0);
-    else
-        flip = q.z < T(0);
-    return flip ? -q : q;
+    return canonical_flips_by_branches(q) ? -q : q;
 }
 
 TYPED_TEST(AxisAngleFastPath, CanonicalByCopysignIsTheSignFlip) {
@@ -262,6 +261,31 @@ TYPED_TEST(AxisAngleFastPath, CanonicalByCopysignIsTheSignFlip) {
     for (const Quat<T>& q : qs) {
         const Quat<T> got = orient::canonical(q), want = canonical_by_branches(q);
         EXPECT_TRUE(same_bits(got, want)) << q << ": " << got << " vs " << want;
+    }
+}
+
+// detail::canonical_sign (the branch-free sign of the batch to_quat(Mat3): the first non-zero
+// component found by selects) is the sign canonical_by_branches applies, for every combination of
+// signed zeros, ±1, subnormals and NaN in the four components, and for random ones.
+TYPED_TEST(AxisAngleFastPath, CanonicalSignIsTheBranchesSign) {
+    using T = TypeParam;
+    const T tiny = std::numeric_limits<T>::denorm_min();
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const std::array<T, 7> values{T(0), -T(0), T(1), T(-1), tiny, -tiny, nan};
+    std::vector<Quat<T>> qs;
+    for (const T w : values)
+        for (const T x : values)
+            for (const T y : values)
+                for (const T z : values)
+                    qs.push_back(Quat<T>::from_xyzw(x, y, z, w));
+    std::mt19937_64 rng(84);
+    std::normal_distribution<double> gauss;
+    for (int i = 0; i < orient::test::sweep_count(20000); ++i)
+        qs.push_back(
+            Quat<T>::from_xyzw(T(gauss(rng)), T(gauss(rng)), T(gauss(rng)), T(gauss(rng))));
+    for (const Quat<T>& q : qs) {
+        const T got = orient::detail::canonical_sign(q.x, q.y, q.z, q.w);
+        EXPECT_EQ(got, canonical_flips_by_branches(q) ? T(-1) : T(1)) << q;
     }
 }
 

@@ -47,14 +47,17 @@ ORIENT_BATCH_ALWAYS_INLINE Mat3<T> quat_to_matrix(const Quat<T>& q) {
 
 /// The unit quaternion of a rotation matrix from its nine elements (row by row): the scalar
 /// to_quat's branch-free candidate (orient/convert/quaternion_matrix.hpp), normalised by the
-/// branch-free 1/√, with no fallback for elements outside the safe range.
+/// branch-free 1/√, with no fallback for elements outside the safe range, and made canonical by
+/// the sign of `canonical` (branch-free) folded into that factor: v·(±f) is (±v)·f exactly, and
+/// |v|² is that of ±v, so one multiplication per component does both.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE Quat<T> matrix_to_quat(const T& m00, const T& m01, const T& m02,
                                                   const T& m10, const T& m11, const T& m12,
                                                   const T& m20, const T& m21, const T& m22) {
     const Quat<T> v =
-        orient::detail::matrix_quat_candidate(m00, m01, m02, m10, m11, m12, m20, m21, m22);
-    return v * inverse_sqrt(dot(v, v));
+        orient::detail::matrix_quat_candidate_unsigned(m00, m01, m02, m10, m11, m12, m20, m21, m22);
+    const T f = inverse_sqrt(dot(v, v)) * orient::detail::canonical_sign(v.x, v.y, v.z, v.w);
+    return v * f;
 }
 
 /// to_mat3 of the quaternions (qx[i], qy[i], qz[i] | qw[i]), i in [0, n), into the nine element

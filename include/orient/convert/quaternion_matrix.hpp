@@ -18,14 +18,19 @@ namespace detail {
 /// The sign (±1) that `canonical` multiplies q by: −1 when w < 0, or w = 0 and the first non-zero
 /// of x, y, z is negative. Branch-free (selects only), for the branch-free to_quat(Mat3) (the
 /// scalar canonical keeps its branches, which the compiler if-converts where that pays).
+/// The first non-zero of w, x, y, z is taken by three selects (each replacing a zero, +0 or −0,
+/// by the next component) and its sign tested once: four comparisons where testing each
+/// component for < 0 and == 0 and combining the answers takes seven and six logical operations.
+/// The same sign for every input: a NaN met before any non-zero component is not < 0, as it is
+/// neither < 0 nor == 0 in the combined form; −0 counts as zero in both.
 template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE T canonical_sign(const T& x, const T& y, const T& z, const T& w) {
+    using batch::detail::select;
     const T zero(0);
-    // Named comparisons combined with & and |: no short-circuit, so no branch.
-    const bool wn = w < zero, w0 = w == zero, xn = x < zero, x0 = x == zero, yn = y < zero,
-               y0 = y == zero, zn = z < zero;
-    const bool flip = wn | (w0 & (xn | (x0 & (yn | (y0 & zn)))));
-    return batch::detail::select(flip, T(-1), T(1));
+    T first = select(y == zero, z, y);
+    first = select(x == zero, first, x);
+    first = select(w == zero, first, w);
+    return select(first < zero, T(-1), T(1));
 }
 
 /// The largest-component candidate of a rotation matrix given by its nine elements (row by row),
@@ -55,17 +60,6 @@ matrix_quat_candidate_unsigned(const T& m00, const T& m01, const T& m02, const T
     x = select(c0, d21, x), y = select(c0, d02, y), z = select(c0, d10, z);
     w = select(c0, one + tr, w);
     return Quat<T>::from_xyzw(x, y, z, w);
-}
-
-/// matrix_quat_candidate_unsigned made canonical (the sign of `canonical`, branch-free), so that
-/// normalising it gives to_quat's result.
-template<Scalar T>
-ORIENT_BATCH_ALWAYS_INLINE Quat<T> matrix_quat_candidate(const T& m00, const T& m01, const T& m02,
-                                                         const T& m10, const T& m11, const T& m12,
-                                                         const T& m20, const T& m21, const T& m22) {
-    const Quat<T> v = matrix_quat_candidate_unsigned(m00, m01, m02, m10, m11, m12, m20, m21, m22);
-    const T sign = canonical_sign(v.x, v.y, v.z, v.w);
-    return Quat<T>::from_xyzw(v.x * sign, v.y * sign, v.z * sign, v.w * sign);
 }
 
 /// to_quat(Mat3) for the candidate v when its w is 0 (a turn by π: the sign is the tie-break of

@@ -506,7 +506,8 @@ TYPED_TEST(BatchTest, SlerpFastWithinFewEpsOfScalarSlerpFast) {
             EXPECT_EQ(per[i], a[i]) << i;
         }
     }
-    for (const T& t : {T(0.2), T(0.5), T(0.8)}) {
+    // 0.5 and the next number after it: the last t on the first half and the first on the second.
+    for (const T& t : {T(0.2), T(0.5), T(0.8), T(0.5) + orient::epsilon<T>() / T(2)}) {
         std::vector<Quat<T>> one(a.size());
         batch::slerp_fast<T>(a, b, t, std::span(one));
         QuatArrays<T> sone(a.size());
@@ -518,6 +519,13 @@ TYPED_TEST(BatchTest, SlerpFastWithinFewEpsOfScalarSlerpFast) {
                 << "slerp_fast(t = " << t << ") element " << i;
             expect_same(sone.view()[i], one[i], "slerp_fast SoA", i);
         }
+        // One t takes the kernel of its half of the arc (no per-element choice of the half's
+        // ends); a t per pair chooses per element: the same values.
+        const std::vector<T> same_t(a.size(), t);
+        std::vector<Quat<T>> per_pair(a.size());
+        batch::slerp_fast<T>(a, b, same_t, std::span(per_pair));
+        for (std::size_t i = 0; i < a.size(); ++i)
+            expect_same(one[i], per_pair[i], "slerp_fast, one t against t per pair", i);
         std::vector<Quat<T>> into_a = a;
         batch::slerp_fast<T>(into_a, b, t, std::span(into_a));
         for (std::size_t i = 0; i < a.size(); ++i)

@@ -247,23 +247,48 @@ struct NlerpInteriorElement {
     }
 };
 
+/// Which half of the arc a fast slerp evaluates on: the first (a → midpoint, t ≤ ½) or the
+/// second (midpoint → e), known for the whole batch (one t) or chosen per element.
+enum class HalfArc { per_element, first, second };
+
+/// The half of the arc a t falls on (t ≤ ½: the first), and its parameter on that half.
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE bool on_first_half(T t) {
+    return t <= T(0.5);
+}
+template<Scalar T>
+ORIENT_BATCH_ALWAYS_INLINE T half_arc_parameter(T t) {
+    return select(on_first_half(t), T(2) * t, T(2) * t - T(1));
+}
+
 /// slerp_fast(a, b, t) for unit a, b without branches or calls: Eberly's weights after the same
 /// midpoint reduction as orient::slerp_fast, the midpoint normalised by the branch-free 1/√
-/// instead of sqrt and division.
-template<Scalar T>
-struct SlerpFastElement {
+/// instead of sqrt and division. With Half known for the batch (HalfArc::first or second: one t
+/// for every pair, which the calls below dispatch on once) the ends of the half arc are fixed,
+/// and the eight selects that pick them per element are not there (measured, structure of
+/// arrays: float N = 64 → 256, 4.1 → 3.5 cycles per element; double N = 65,536, 2.57 → 2.21 ns);
+/// with HalfArc::per_element (one t per pair) they are. The same values either way.
+template<Scalar T, HalfArc Half>
+struct SlerpFastKernel {
     bool first_half;
     // The weights of the start and the end of the half arc: orient::slerp_fast's polynomials,
     // their coefficients formed here (once per batch for one t).
     orient::detail::SlerpWeight<T> wp, wq;
 
-    static T half_arc_parameter(T t) { return select(t <= T(0.5), T(2) * t, T(2) * t - T(1)); }
-    explicit SlerpFastElement(T t)
-        : first_half(t <= T(0.5)), wp(T(1) - half_arc_parameter(t)), wq(half_arc_parameter(t)) {}
+    explicit SlerpFastKernel(T t)
+        : first_half(on_first_half(t)), wp(T(1) - half_arc_parameter(t)),
+          wq(half_arc_parameter(t)) {}
 
-    ORIENT_BATCH_ALWAYS_INLINE static Quat<T> at(const Quat<T>& a, const Quat<T>& b, T t) {
-        return SlerpFastElement(t)(a, b);
+    /// p where the element is on the first half, q on the second.
+    ORIENT_BATCH_ALWAYS_INLINE T on_half(T p, T q) const {
+        if constexpr (Half == HalfArc::first)
+            return p;
+        else if constexpr (Half == HalfArc::second)
+            return q;
+        else
+            return select(first_half, p, q);
     }
+
     ORIENT_BATCH_ALWAYS_INLINE Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const {
         // The path's sign from dot(a, b) rounded as the scalar slerp_fast rounds it (never fused).
         const bool flip = dot(a, b) < T(0);
@@ -275,13 +300,32 @@ struct SlerpFastElement {
         const Quat<T> m = sum * inv;
         const T y = multiply_add(n2 * inv, T(0.5), T(-1)); // |sum|/2 − 1
         const T p = wp.fused(y), q = wq.fused(y);
-        const T px = select(first_half, a.x, m.x), py = select(first_half, a.y, m.y),
-                pz = select(first_half, a.z, m.z), pw = select(first_half, a.w, m.w);
-        const T qx = select(first_half, m.x, e.x), qy = select(first_half, m.y, e.y),
-                qz = select(first_half, m.z, e.z), qw = select(first_half, m.w, e.w);
+        const T px = on_half(a.x, m.x), py = on_half(a.y, m.y), pz = on_half(a.z, m.z),
+                pw = on_half(a.w, m.w);
+        const T qx = on_half(m.x, e.x), qy = on_half(m.y, e.y), qz = on_half(m.z, e.z),
+                qw = on_half(m.w, e.w);
         return Quat<T>::from_xyzw(multiply_add(px, p, qx * q), multiply_add(py, p, qy * q),
                                   multiply_add(pz, p, qz * q), multiply_add(pw, p, qw * q));
     }
+    /// One element with its own t (the kernels' per-pair form, every Half alike).
+    ORIENT_BATCH_ALWAYS_INLINE static Quat<T> at(const Quat<T>& a, const Quat<T>& b, T t) {
+        return SlerpFastKernel<T, HalfArc::per_element>(t)(a, b);
+    }
+};
+
+/// The element types of the fast slerp (class templates of T, as the kernels take them): t per
+/// pair; one t on the first half of the arc; one t on the second.
+template<Scalar T>
+struct SlerpFastElement : SlerpFastKernel<T, HalfArc::per_element> {
+    using SlerpFastKernel<T, HalfArc::per_element>::SlerpFastKernel;
+};
+template<Scalar T>
+struct SlerpFastFirstHalfElement : SlerpFastKernel<T, HalfArc::first> {
+    using SlerpFastKernel<T, HalfArc::first>::SlerpFastKernel;
+};
+template<Scalar T>
+struct SlerpFastSecondHalfElement : SlerpFastKernel<T, HalfArc::second> {
+    using SlerpFastKernel<T, HalfArc::second>::SlerpFastKernel;
 };
 
 template<Scalar T>
@@ -300,6 +344,12 @@ inline constexpr bool interpolate_in_blocks<SlerpElement> = false;
 /// compute-bound there.
 template<class T>
 inline constexpr bool soa_streams_by_default<SlerpFastElement, T> = !std::is_same_v<T, double>;
+template<class T>
+inline constexpr bool soa_streams_by_default<SlerpFastFirstHalfElement, T> =
+    !std::is_same_v<T, double>;
+template<class T>
+inline constexpr bool soa_streams_by_default<SlerpFastSecondHalfElement, T> =
+    !std::is_same_v<T, double>;
 
 } // namespace detail
 
@@ -386,8 +436,12 @@ template<Scalar T>
 inline void slerp_fast(std::type_identity_t<std::span<const Quat<T>>> a,
                        std::type_identity_t<std::span<const Quat<T>>> b, std::type_identity_t<T> t,
                        std::span<Quat<T>> out, const parallel& policy = parallel()) {
-    detail::interpolate_aos<T, detail::SlerpFastElement>("slerp_fast", a, b, out, {nullptr, t}, 0,
-                                                         policy);
+    if (detail::on_first_half(t))
+        detail::interpolate_aos<T, detail::SlerpFastFirstHalfElement>("slerp_fast", a, b, out,
+                                                                      {nullptr, t}, 0, policy);
+    else
+        detail::interpolate_aos<T, detail::SlerpFastSecondHalfElement>("slerp_fast", a, b, out,
+                                                                       {nullptr, t}, 0, policy);
 }
 /// out[i] = slerp_fast(a[i], b[i], t[i]).
 template<Scalar T>
@@ -403,8 +457,12 @@ template<Scalar T>
 inline void slerp_fast(std::type_identity_t<QuatSoA<const T>> a,
                        std::type_identity_t<QuatSoA<const T>> b, std::type_identity_t<T> t,
                        const QuatSoA<T>& out, const parallel& policy = parallel()) {
-    detail::interpolate_soa<T, detail::SlerpFastElement>("slerp_fast", a, b, out, {nullptr, t}, 0,
-                                                         policy);
+    if (detail::on_first_half(t))
+        detail::interpolate_soa<T, detail::SlerpFastFirstHalfElement>("slerp_fast", a, b, out,
+                                                                      {nullptr, t}, 0, policy);
+    else
+        detail::interpolate_soa<T, detail::SlerpFastSecondHalfElement>("slerp_fast", a, b, out,
+                                                                       {nullptr, t}, 0, policy);
 }
 /// out[i] = slerp_fast(a[i], b[i], t[i]), structure of arrays.
 template<Scalar T>

@@ -610,7 +610,7 @@ template<class T>
 class MatrixToQuatLanes : public ::testing::Test {};
 TYPED_TEST_SUITE(MatrixToQuatLanes, Builtins);
 
-// to_quat(Mat3)'s SIMD form (orient/detail/matrix_quat_lanes.hpp: SSE4.1 for float, AVX2 for
+// to_quat(Mat3)'s SIMD form (orient/detail/matrix_quat_lanes.hpp: SSE2 for float, AVX2 for
 // double) gives detail::matrix_quat_scalar's bits: random rotations and slightly non-orthogonal
 // matrices, half turns about every axis and diagonal (w = 0: the rare path), ties between
 // diagonal elements (the candidate choice), signed zeros, NaN, huge and tiny elements. (Where

@@ -185,7 +185,7 @@ inline Mat4<T> to_mat4(const Quat<T>& q) {
 namespace detail {
 /// to_quat(Mat3) as scalar code for every type: the branch-free candidate, normalised by one
 /// reciprocal 1/|v|. detail::matrix_quat_lanes (orient/detail/matrix_quat_lanes.hpp) gives the
-/// same bits for float and double where the target has SSE4.1 / AVX2.
+/// same bits for float (SSE2, every x86-64 target) and double (AVX2).
 template<Scalar T>
 inline Quat<T> matrix_quat_scalar(const Mat3<T>& m) {
     using std::sqrt;
@@ -211,7 +211,7 @@ inline Quat<T> matrix_quat_scalar(const Mat3<T>& m) {
 /// largest is read from the diagonal, the other three from off-diagonal sums and differences,
 /// and the 4-vector is normalised; nothing is divided by a small number, so it is accurate near
 /// 180° where the lecture's `x = (m23 − m32)/4w` fails. float and double compute it in SIMD
-/// registers where the target has SSE4.1 / AVX2 (detail::matrix_quat_lanes, the same numbers as
+/// registers where the target has SSE2 / AVX2 (detail::matrix_quat_lanes, the same numbers as
 /// detail::matrix_quat_scalar).
 /// Precondition: m is a rotation (orthonormal, det +1). For other matrices the result is the
 /// quaternion of some nearby rotation, not the nearest; use `nearest_rotation`

@@ -6,9 +6,10 @@
 // angle are one 16-byte load (x, y, z, θ), multiplied by s with c's sign bit xor-ed into it (±s:
 // the scalar form's s·copysign(1, c), exactly), and |c| (c with its own sign bit xor-ed away)
 // moved into the last lane by two shuffles. The scalar form's three multiplications and the
-// packing of four floats into the result took longer than glibc's sincosf leaves room for: in the
-// benchmark's loop (65536 rotations, AVX-512 machine) 6.3 → 5.7 ns per element, glm's angleAxis
-// 5.8. In double the scalar form measured as fast as glm's and is kept.
+// packing of four floats into the result took longer than glibc's sincosf leaves room for (GCC
+// loaded the axis before the call and kept it on the stack across it): in the benchmark's loop
+// (65536 rotations, -march=native) 6.18 → 5.55 ns per element, glm's angleAxis 5.61, Eigen's
+// 5.93. In double the scalar form measured as fast as glm's and Eigen's and is kept.
 // SSE (part of every x86-64 target): float only; axis_angle_quat_lanes_available<T> is false for
 // other types and targets (the scalar form runs).
 #pragma once

@@ -25,6 +25,14 @@ target_link_libraries(speed PRIVATE orient::orient orient_project_flags Eigen3::
 target_compile_definitions(speed PRIVATE GLM_ENABLE_EXPERIMENTAL GLM_FORCE_SILENT_WARNINGS)
 if(ORIENT_BENCH_NATIVE)
     target_compile_options(speed PRIVATE -march=native)
+    # On AVX-512 targets GCC 12 reports -Wmaybe-uninitialized inside its own avx512fintrin.h
+    # (_mm512_undefined_ps in _mm512_max_ps) for Eigen's stableNorm, which Eigen's AngleAxis
+    # from a quaternion calls (the float quaternion → axis-angle benchmark): a false positive in
+    # system headers' code, not orient's, that would fail an ORIENT_WERROR build of the benchmark.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        set_source_files_properties(speed_representation_float.cpp PROPERTIES
+            COMPILE_OPTIONS -Wno-maybe-uninitialized)
+    endif()
 endif()
 if(ORIENT_BUILD_TESTS)
     add_test(NAME speed_smoke COMMAND speed --benchmark_min_time=0.001

@@ -270,7 +270,7 @@ ORIENT_BATCH_ALWAYS_INLINE T half_arc_parameter(T t) {
 /// with HalfArc::per_element (one t per pair) they are. The same values either way.
 template<Scalar T, HalfArc Half>
 struct SlerpFastKernel {
-    bool first_half;
+    bool first_half; // read by HalfArc::per_element only (the others know their half)
     // The weights of the start and the end of the half arc: orient::slerp_fast's polynomials,
     // their coefficients formed here (once per batch for one t).
     orient::detail::SlerpWeight<T> wp, wq;

@@ -3,9 +3,9 @@
 // precomputed) against slerp(a, e, t, as_given); the branch-free interval search, with and
 // without a hint, against std::upper_bound; RotationTrack's precomputed intervals against slerp,
 // squad and the spline's cubic evaluated per sample; the cursors (TrackCursor, PathCursor)
-// against the calls without one. Random inputs and the hard cases: times exactly at keys, before
-// the first and after the last key, repeated times, one- and two-key tracks, equal, nearly
-// equal, opposite and nearly opposite keys.
+// against the calls without one; PathAnimation::placement against sample. Random inputs and the
+// hard cases: times exactly at keys, before the first and after the last key, repeated times,
+// one- and two-key tracks, equal, nearly equal, opposite and nearly opposite keys.
 #include "support/track_reference.hpp"
 
 #include <orient/animation.hpp>
@@ -302,6 +302,81 @@ TEST(PathSampling, CursorAndSharedLookupGiveTheSamePoses) {
     for (const double t : {0.0, 0.3, 3.5, 7.0, 9.0, 2.0})
         EXPECT_EQ(follow.sample(t, cursor).rotation, follow.sample(t).rotation);
     EXPECT_THROW(follow.sample(std::numeric_limits<double>::infinity(), cursor), invalid_input);
+}
+
+// placement(t) is sample(t) without the rates: the same position, rotation, clip time and
+// parameter, bit for bit, for every orientation kind, both timings, open and closed curves,
+// banking and a looping, eased, reversed playback; with and without a cursor, in any order.
+TEST(PathSampling, PlacementIsThePoseWithoutRates) {
+    std::mt19937_64 gen(907);
+    const std::size_t n = 12;
+    std::vector<Vec3<double>> points;
+    std::uniform_real_distribution<double> coord(-5.0, 5.0), wall(-3.0, 30.0);
+    for (std::size_t i = 0; i < n; ++i)
+        points.push_back({coord(gen), coord(gen), coord(gen)});
+    const Vec3<double> up{0, 1, 0};
+    std::vector<double> queries{0.0, 1e-300, 7.0, 29.5, -2.0, 40.0};
+    for (int i = 0; i < 150; ++i)
+        queries.push_back(wall(gen));
+    for (const bool closed : {false, true}) {
+        CatmullRomOptions<double> curve_options;
+        curve_options.closed = closed;
+        const CatmullRomCurve<double> curve(points, curve_options);
+        const std::size_t n_times = closed ? n + 1 : n;
+        const std::vector<double> times =
+            test::random_uneven_times<double>(gen, n_times, 0.1, 2.0, 0.5);
+        const std::vector<Quat<double>> keys =
+            test::random_walk_keys<double>(gen, n_times, 1.0, true);
+        const std::vector<PathOrientation<double>> orientations{
+            PathOrientation<double>::keyframed(
+                RotationTrack<double>(times, keys, TrackInterpolation::cubic_spline)),
+            PathOrientation<double>::follow_path(up),
+            PathOrientation<double>::yaw_only(up),
+            PathOrientation<double>::yaw_pitch(up),
+            PathOrientation<double>::fixed_up(up),
+            PathOrientation<double>::look_at({0, 9, 1}, up)};
+        for (const PathOrientation<double>& orientation : orientations) {
+            const bool keyframed = orientation.kind() == PathOrientation<double>::Kind::keyframed;
+            for (const bool constant_speed : {false, true}) {
+                for (const bool playback : {false, true}) {
+                    PathAnimationOptions<double> options;
+                    if (playback) {
+                        options.playback.mode = PlayMode::loop;
+                        options.playback.rate = -1.5;
+                        options.playback.easing = Easing::ease_in_out;
+                        options.banking.enabled = !keyframed;
+                    }
+                    const PathAnimation<double> anim(curve,
+                                                     constant_speed
+                                                         ? PathTiming<double>::constant_speed(9.0)
+                                                         : PathTiming<double>::key_times(times),
+                                                     orientation, options);
+                    std::vector<double> ts = queries;
+                    for (const bool sorted : {false, true}) {
+                        if (sorted) std::sort(ts.begin(), ts.end());
+                        PathCursor cursor;
+                        for (const double t : ts) {
+                            const Pose<double> want = anim.sample(t);
+                            for (const Placement<double>& got :
+                                 {anim.placement(t), anim.placement(t, cursor)}) {
+                                ASSERT_EQ(got.time, want.time) << t;
+                                ASSERT_EQ(got.clip_time, want.clip_time) << t;
+                                ASSERT_EQ(got.parameter, want.parameter) << t;
+                                ASSERT_EQ(got.position, want.position) << t;
+                                ASSERT_EQ(got.rotation, want.rotation) << t;
+                            }
+                            ASSERT_EQ(to_mat4(anim.placement(t)), to_mat4(want));
+                        }
+                    }
+                    PathCursor cursor;
+                    EXPECT_THROW(anim.placement(std::numeric_limits<double>::quiet_NaN()),
+                                 invalid_input);
+                    EXPECT_THROW(anim.placement(std::numeric_limits<double>::infinity(), cursor),
+                                 invalid_input);
+                }
+            }
+        }
+    }
 }
 
 TEST(CurveSampling, PositionAndDerivativeAreTheSeparateCalls) {

@@ -1,6 +1,11 @@
 // orient/animation/path_animation.hpp: PathAnimation, a pose over time: a position moving along a
 // Catmull-Rom curve and an orientation from a rotation track or derived from the path.
 //
+// Sampling. sample(t) gives the whole Pose (position, rotation, velocity, angular velocity);
+// placement(t) gives the same position and rotation, bit for bit, without the rates (for
+// drawing: a derived orientation then costs one frame, not the three of a central difference).
+// Both take an optional PathCursor that spares sorted times the interval searches.
+//
 // Clock. Wall time t → (Playback: mode, rate, easing; animation/playback.hpp) → clip time τ in
 // [τ_start, τ_end], duration D = τ_end − τ_start. Position and a keyframed orientation are both
 // functions of τ, so easing, loop, ping-pong and negative rates act on them together.
@@ -168,10 +173,22 @@ struct Pose {
     T parameter{0}; ///< the curve parameter u at τ
 };
 
-/// A sampling cursor for PathAnimation::sample(t, cursor): the key-time interval and the track
-/// interval found for the last time sampled through it (see TrackCursor, track/keys.hpp). The
-/// poses are exactly those of sample(t); times that stay in one interval (sorted times) skip the
-/// binary searches. One cursor per animation and per thread; any cursor value is accepted.
+/// Where the body is at one wall time, without the rates: Pose's position, rotation and times
+/// (PathAnimation::placement, for callers that draw or transform a body and need no velocity).
+template<Scalar T>
+struct Placement {
+    T time{0};          ///< wall time t
+    Vec3<T> position{}; ///< world position on the curve
+    Quat<T> rotation{}; ///< body → world, unit
+    T clip_time{0};     ///< τ
+    T parameter{0};     ///< the curve parameter u at τ
+};
+
+/// A sampling cursor for PathAnimation::sample(t, cursor) and placement(t, cursor): the key-time
+/// interval and the track interval found for the last time sampled through it (see TrackCursor,
+/// track/keys.hpp). The results are exactly those without a cursor; times that stay in one
+/// interval (sorted times) skip the binary searches. One cursor per animation and per thread;
+/// any cursor value is accepted.
 struct PathCursor {
     std::size_t timing_interval = 0;
     TrackCursor track{};
@@ -182,6 +199,12 @@ struct PathCursor {
 template<Scalar T>
 inline Mat4<T> to_mat4(const Pose<T>& pose) {
     return Mat4<T>::from_linear(to_mat3(pose.rotation), pose.position);
+}
+
+/// The homogeneous 4×4 matrix of a placement, as to_mat4(Pose).
+template<Scalar T>
+inline Mat4<T> to_mat4(const Placement<T>& placement) {
+    return Mat4<T>::from_linear(to_mat3(placement.rotation), placement.position);
 }
 
 /// A pose over time along a Catmull-Rom curve (file comment).
@@ -268,17 +291,49 @@ public:
             pose.angular_velocity = s.angular_velocity * tau.rate;
             return pose;
         }
-        using std::abs;
         using std::cbrt;
-        pose.rotation = rotation_at_clip_time(tau.value);
+        pose.rotation = rotation_at_parameter(u);
         const T h = duration_ * cbrt(epsilon<T>());
         const T a = clamp_clip(tau.value - h), b = clamp_clip(tau.value + h);
-        const Quat<T> qa = rotation_at_clip_time(a), qb = rotation_at_clip_time(b);
+        // a and b are near τ: their key-time intervals are looked up from τ's.
+        std::size_t hint_a = cursor.timing_interval, hint_b = cursor.timing_interval;
+        const Quat<T> qa = rotation_at_parameter(parameter_at(a, hint_a));
+        const Quat<T> qb = rotation_at_parameter(parameter_at(b, hint_b));
         Quat<T> d = qb * conjugate(qa);
         if (d.w < T(0)) d = -d;
         const RotationVector<T> rv = to_rotation_vector(d);
         pose.angular_velocity = b > a ? rv.v * (tau.rate / (b - a)) : Vec3<T>{};
         return pose;
+    }
+
+    /// The position and rotation at wall time t: exactly sample(t)'s position, rotation, clip
+    /// time and parameter, without computing the velocity and angular velocity (for a derived
+    /// orientation, a third of sample's work: no central difference). Throws invalid_input for
+    /// non-finite t.
+    Placement<T> placement(const T& t) const {
+        PathCursor cursor{no_hint, TrackCursor{no_hint}};
+        return placement(t, cursor);
+    }
+
+    /// placement(t), exactly, with a cursor (PathCursor) that spares sorted times the interval
+    /// searches. Throws invalid_input for non-finite t.
+    Placement<T> placement(const T& t, PathCursor& cursor) const {
+        const ValueRate<T> tau = clip_time_at(t);
+        Placement<T> p;
+        p.time = t;
+        p.clip_time = tau.value;
+        const ValueRate<T> u = parameter_at(tau.value, cursor.timing_interval);
+        p.parameter = u.value;
+        p.position = curve_.position(u.value);
+        if (const RotationTrack<T>* track = orientation_.track()) {
+            // As in sample: the timing's interval is the track's first guess.
+            if (timing_.kind() == PathTiming<T>::Kind::key_times)
+                cursor.track.interval = cursor.timing_interval;
+            p.rotation = track->rotation_at(tau.value, cursor.track);
+        } else {
+            p.rotation = rotation_at_parameter(u);
+        }
+        return p;
     }
 
     /// The orientation at clip time τ (clamped to the clip). Keyframed: the track's rotation.
@@ -288,22 +343,7 @@ public:
     Quat<T> rotation_at_clip_time(const T& clip_time) const {
         const T tau = clamp_clip(clip_time);
         if (const RotationTrack<T>* track = orientation_.track()) return track->rotation_at(tau);
-        const ValueRate<T> u = parameter_at_clip_time(tau);
-        Quat<T> q = derived_rotation(u.value);
-        if (options_.banking.enabled) {
-            const Vec3<T> d1 = curve_.derivative(u.value);
-            const Vec3<T> kappa = max_abs(d1) > T(0)
-                                      ? curvature_vector(d1, curve_.second_derivative(u.value))
-                                      : Vec3<T>{};
-            const T speed = stable_norm(velocity_per_clip_time(u));
-            const Vec3<T> right = rotate(
-                q, cross(options_.frame.template forward<T>(), options_.frame.template up<T>()));
-            q = banked(q,
-                       bank_angle(kappa, right, speed, options_.banking.gravity,
-                                  options_.banking.max_angle),
-                       options_.frame);
-        }
-        return q;
+        return rotation_at_parameter(parameter_at_clip_time(tau));
     }
 
     /// n poses at wall times t_i = i·period()/(n − 1), i = 0..n−1 (one full play; for rate 0 only
@@ -348,6 +388,25 @@ private:
         const T speed = stable_norm(curve_.derivative(u));
         const T rate = speed > T(0) ? (length / duration_) / speed : T(0);
         return {u, rate};
+    }
+
+    // A derived orientation at curve parameter u (u.rate: du/dτ, for banking's speed).
+    Quat<T> rotation_at_parameter(const ValueRate<T>& u) const {
+        Quat<T> q = derived_rotation(u.value);
+        if (options_.banking.enabled) {
+            const Vec3<T> d1 = curve_.derivative(u.value);
+            const Vec3<T> kappa = max_abs(d1) > T(0)
+                                      ? curvature_vector(d1, curve_.second_derivative(u.value))
+                                      : Vec3<T>{};
+            const T speed = stable_norm(velocity_per_clip_time(u));
+            const Vec3<T> right = rotate(
+                q, cross(options_.frame.template forward<T>(), options_.frame.template up<T>()));
+            q = banked(q,
+                       bank_angle(kappa, right, speed, options_.banking.gravity,
+                                  options_.banking.max_angle),
+                       options_.frame);
+        }
+        return q;
     }
 
     CatmullRomCurve<T> curve_;

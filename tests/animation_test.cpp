@@ -278,6 +278,33 @@ TEST(PathAnimation, DerivedModesFollowTheTangent) {
         EXPECT_SAME_ROTATION(p.rotation, look_at_frame(p.position, target, up), 8.0);
 }
 
+// Look-at straight up: where the path passes under the target the line of sight is along the up
+// vector, which cannot define the frame; the body then keeps the precomputed frame of the
+// approach (look_at_frames holds the previous right axis) turned by the least rotation onto the
+// (non-unit, length 5) sight, so forward still points at the target and the rotation continues
+// the approach's. Past that time the up vector defines the frame again: the body up, which
+// leaned back towards the start, now leans towards the end, a half turn about the sight (as any
+// look-at with a fixed up vector turns passing under its target).
+TEST(PathAnimation, LookAtStraightUpFacesTheTarget) {
+    const CatmullRomCurve<double> line(std::vector<V>{{-2, 0, 0}, {0, 0, 0}, {2, 0, 0}});
+    const V target{0, 5, 0}, up{0, 1, 0};
+    const PathAnimation<double> anim(line, PathTiming<double>::key_times({0, 1, 2}),
+                                     PathOrientation<double>::look_at(target, up));
+    const Placement<double> under = anim.placement(1.0);
+    ASSERT_EQ(under.position, (V{0, 0, 0}));
+    EXPECT_LE(std::abs(norm(under.rotation) - 1), 2e-16);
+    EXPECT_LE(max_abs(forward_of(under.rotation) - V{0, 1, 0}), 4e-16);
+    for (const double dt : {-1e-3, 1e-3}) {
+        const Placement<double> near = anim.placement(1.0 + dt);
+        EXPECT_LE(max_abs(forward_of(near.rotation) - normalized(target - near.position)), 1e-14);
+        const double turn = static_cast<double>(angle_between(near.rotation, under.rotation));
+        if (dt < 0)
+            EXPECT_LT(turn, 1e-3);
+        else
+            EXPECT_GT(turn, pi<double>() - 1e-3);
+    }
+}
+
 // A closed loop followed with the RMF: the seam closes, so the orientation at the end of one lap
 // equals the start, and the motion is continuous across the seam.
 TEST(PathAnimation, ClosedLoopFollowsWithoutASeam) {

@@ -563,10 +563,12 @@ private:
         return slerp(frames_[j], frames_[next], f);
     }
 
-    /// q turned by the least rotation putting its body forward along `direction` (non-zero).
+    /// q turned by the least rotation putting its body forward along `direction` (unit: a unit
+    /// tangent, or a normalised line of sight; q's rotated forward is unit too, so neither is
+    /// normalised again).
     Quat<T> with_forward(const Quat<T>& q, const Vec3<T>& direction) const {
         const Vec3<T> f = rotate(q, options_.frame.template forward<T>());
-        return normalize(rotation_between(f, direction) * q);
+        return normalize(detail::rotation_between_units(f, direction) * q);
     }
 
     Quat<T> derived_rotation(const T& u) const {
@@ -577,19 +579,20 @@ private:
         if (kind == OKind::look_at) {
             const Vec3<T> sight = orientation_.target() - curve_.position(u);
             if (!(max_abs(sight) > T(0))) return q;
-            if (detail::nearly_parallel(sight, up)) return with_forward(q, sight);
+            if (detail::nearly_parallel(sight, up)) return with_forward(q, normalized(sight));
             return look_rotation(sight, up, frame);
         }
         const std::optional<Vec3<T>> tangent = unit_tangent_at(u);
         const Vec3<T> t = tangent ? *tangent : rotate(q, frame.template forward<T>());
-        const bool vertical = detail::nearly_parallel(t, up);
+        // Only the up-vector modes ask whether the tangent is vertical (follow_path need not pay).
+        const auto vertical = [&] { return detail::nearly_parallel(t, up); };
         switch (kind) {
         case OKind::yaw_only: {
-            if (vertical) return q;
+            if (vertical()) return q;
             return *yaw_frame(t, up, frame);
         }
         case OKind::yaw_pitch: {
-            if (vertical) return with_forward(q, t);
+            if (vertical()) return with_forward(q, t);
             const Vec3<T> body_right = cross(frame.template forward<T>(), frame.template up<T>());
             Vec3<T> s = normalized(cross(t, normalized(up)));
             if (dot(s, rotate(q, body_right)) < T(0)) s = -s;
@@ -597,7 +600,7 @@ private:
             return frame_rotation(t, cross(s, t), frame);
         }
         case OKind::fixed_up:
-            if (vertical) return with_forward(q, t);
+            if (vertical()) return with_forward(q, t);
             return look_rotation(t, up, frame);
         case OKind::follow_path:
         default:

@@ -11,6 +11,28 @@
 
 namespace orient {
 
+namespace detail {
+/// rotation_between's formula for directions a and b that are already unit to a few ε (a
+/// rotated unit vector, a normalised tangent): the same steps after its normalisation of the
+/// inputs, so rotation_between(from, to) is rotation_between_units(normalized(from),
+/// normalized(to)), bit for bit. Precondition: |a|, |b| within a few ε of 1 (the snaps and the
+/// final normalisation assume it).
+template<Scalar T>
+inline Quat<T> rotation_between_units(const Vec3<T>& a, const Vec3<T>& b) {
+    const Vec3<T> sum = a + b, diff = b - a;
+    const T cos_chord = stable_norm(sum);  // 2 cos(θ/2)
+    const T sin_chord = stable_norm(diff); // 2 sin(θ/2)
+    const T snap = T(4) * epsilon<T>();
+    if (sin_chord <= snap) return Quat<T>::identity();
+    if (cos_chord <= snap) return Quat<T>::from_scalar_vector(T(0), any_perpendicular(a));
+    const Vec3<T> c = cos_chord < sin_chord ? cross(a, sum) : cross(a, diff);
+    // c is a × b computed from the small difference vector; it is non-zero here (a zero c would
+    // need b̂ = ±â exactly, which the snaps above catch), but a NaN-free fallback costs nothing.
+    const Vec3<T> n = max_abs(c) > T(0) ? normalized(c) : any_perpendicular(a);
+    return normalize(Quat<T>::from_scalar_vector(cos_chord, n * sin_chord));
+}
+} // namespace detail
+
 /// The shortest rotation taking the direction of `from` onto the direction of `to`.
 ///
 /// Inputs need not be unit: both are normalised scale-safely first (any finite non-zero scale
@@ -34,20 +56,10 @@ namespace orient {
 ///
 /// Precondition: `from` and `to` finite and non-zero (NaN components otherwise). For untrusted
 /// input use checked::rotation_between, which throws orient::invalid_input.
+
 template<Scalar T>
 inline Quat<T> rotation_between(const Vec3<T>& from, const Vec3<T>& to) {
-    const Vec3<T> a = normalized(from), b = normalized(to);
-    const Vec3<T> sum = a + b, diff = b - a;
-    const T cos_chord = stable_norm(sum);  // 2 cos(θ/2)
-    const T sin_chord = stable_norm(diff); // 2 sin(θ/2)
-    const T snap = T(4) * epsilon<T>();
-    if (sin_chord <= snap) return Quat<T>::identity();
-    if (cos_chord <= snap) return Quat<T>::from_scalar_vector(T(0), any_perpendicular(a));
-    const Vec3<T> c = cos_chord < sin_chord ? cross(a, sum) : cross(a, diff);
-    // c is a × b computed from the small difference vector; it is non-zero here (a zero c would
-    // need b̂ = ±â exactly, which the snaps above catch), but a NaN-free fallback costs nothing.
-    const Vec3<T> n = max_abs(c) > T(0) ? normalized(c) : any_perpendicular(a);
-    return normalize(Quat<T>::from_scalar_vector(cos_chord, n * sin_chord));
+    return detail::rotation_between_units(normalized(from), normalized(to));
 }
 
 namespace checked {

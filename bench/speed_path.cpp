@@ -7,18 +7,19 @@
 //                                    at clip time k, and a 100-key linear (slerp) RotationTrack
 //                                    at the same times: PathAnimation::sample, the whole Pose
 //                                    (position, velocity, rotation, angular velocity)
-//   path_pose_keyed_uniform/orient   the same with uniform Catmull-Rom (α = 0), position and
-//                                    rotation only (curve position + rotation_at_clip_time): the
-//                                    work glm's loop below does, like for like
-//   path_pose_keyed/glm              glm::catmullRom (uniform, phantom end points 2P₀ − P₁ as
+//   path_placement_uniform/orient    uniform Catmull-Rom (α = 0) and the same track, position and
+//                                    rotation only (PathAnimation::placement): the work glm's
+//                                    loop below does, like for like
+//   path_placement_uniform/glm       glm::catmullRom (uniform, phantom end points 2P₀ − P₁ as
 //                                    orient's reflect end) for the position and glm::slerp
 //                                    between the keys of the segment found by binary search
 //   path_pose_follow/orient          the centripetal path with the rotation-minimising frame
 //                                    (PathOrientation::follow_path; 64 precomputed frames per
 //                                    segment), PathAnimation::sample (its angular velocity is a
 //                                    central difference: two more frames per pose)
-// Each `_sorted` op is the same on sorted times (path_pose_keyed_sorted/orient through a
-// PathCursor, as a caller sampling in time order would). Registered at static initialisation (this
+//   path_placement_follow/orient     the same, PathAnimation::placement (one frame per pose)
+// Each `_sorted` op is the same on sorted times (orient's through a PathCursor, as a caller
+// sampling in time order would). Registered at static initialisation (this
 // file is a member of the `speed` target; bench/speed.cpp needs no call).
 #include "speed_ops.hpp"
 
@@ -82,12 +83,40 @@ PathAnimation<T> keyed_animation(const T& alpha) {
         PathOrientation<T>::keyframed(RotationTrack<T>(times, keys, TrackInterpolation::linear)));
 }
 
-/// Position and rotation of a pose, as glm's loop computes them.
 template<class T>
-struct PositionRotation {
-    Vec3<T> position;
-    Quat<T> rotation;
-};
+PathAnimation<T> follow_animation() {
+    return PathAnimation<T>(CatmullRomCurve<T>(path_points_of<T>()),
+                            PathTiming<T>::key_times(rotation_keys<T>().first),
+                            PathOrientation<T>::follow_path(Vec3<T>::unit_y()));
+}
+
+/// anim.sample at each time into out: sorted times through one PathCursor, as a caller sampling
+/// in time order does (it spares the interval searches while times stay in an interval; the
+/// poses are the same), others without.
+template<class T>
+void time_poses(benchmark::State& st, const PathAnimation<T>& anim, const std::vector<T>& times,
+                bool sorted, std::vector<Pose<T>>& out) {
+    if (sorted) {
+        PathCursor cursor;
+        time_map(st, times.size(), out,
+                 [&](std::size_t i) { return anim.sample(times[i], cursor); });
+    } else {
+        time_map(st, times.size(), out, [&](std::size_t i) { return anim.sample(times[i]); });
+    }
+}
+
+/// As time_poses, with anim.placement.
+template<class T>
+void time_placements(benchmark::State& st, const PathAnimation<T>& anim,
+                     const std::vector<T>& times, bool sorted, std::vector<Placement<T>>& out) {
+    if (sorted) {
+        PathCursor cursor;
+        time_map(st, times.size(), out,
+                 [&](std::size_t i) { return anim.placement(times[i], cursor); });
+    } else {
+        time_map(st, times.size(), out, [&](std::size_t i) { return anim.placement(times[i]); });
+    }
+}
 
 template<class T>
 struct GlmPositionRotation {
@@ -136,9 +165,10 @@ void check_like_for_like(const PathAnimation<T>& anim, const GlmPath<T>& glm_pat
     const T tol = std::is_same_v<T, float> ? T(1e-3) : T(1e-9);
     for (double td : {0.0, 0.37, 12.5, 50.01, 98.99, 99.0}) {
         const T t(td);
-        const Vec3<T> p = anim.curve().position(anim.parameter_at_clip_time(t).value);
+        const Placement<T> placement = anim.placement(t);
+        const Vec3<T>& p = placement.position;
         const GlmPositionRotation<T> g = glm_path(t);
-        const Quat<T> q = anim.rotation_at_clip_time(t), gq = from_glm(g.rotation);
+        const Quat<T> q = placement.rotation, gq = from_glm(g.rotation);
         if (!(norm(p - from_glm(g.position)) <= tol * T(30)) || !(angle_between(q, gq) <= tol)) {
             std::fprintf(stderr, "speed_path: orient's and glm's path differ at t = %g\n", td);
             std::abort();
@@ -155,41 +185,32 @@ void path_ops(std::size_t n) {
             const PathAnimation<T> anim = keyed_animation<T>(T(0.5));
             const std::vector<T> times = sample_times<T>(n, sorted);
             std::vector<Pose<T>> out(n);
-            if (sorted) {
-                // What a caller sampling in time order does: one PathCursor, which spares the
-                // interval searches while times stay in an interval (the poses are the same).
-                PathCursor cursor;
-                time_map(st, n, out, [&](std::size_t i) { return anim.sample(times[i], cursor); });
-            } else {
-                time_map(st, n, out, [&](std::size_t i) { return anim.sample(times[i]); });
-            }
+            time_poses(st, anim, times, sorted, out);
         });
-        add<T>("path_pose_keyed_uniform" + suffix, "orient", n, bytes,
-               [=](auto& st, std::size_t n) {
-                   const PathAnimation<T> anim = keyed_animation<T>(T(0));
-                   check_like_for_like(anim, GlmPath<T>());
-                   const std::vector<T> times = sample_times<T>(n, sorted);
-                   std::vector<PositionRotation<T>> out(n);
-                   time_map(st, n, out, [&](std::size_t i) {
-                       const T t = times[i];
-                       return PositionRotation<T>{
-                           anim.curve().position(anim.parameter_at_clip_time(t).value),
-                           anim.rotation_at_clip_time(t)};
-                   });
-               });
-        add<T>("path_pose_keyed" + suffix, "glm", n, bytes, [=](auto& st, std::size_t n) {
+        add<T>("path_placement_uniform" + suffix, "orient", n, bytes, [=](auto& st, std::size_t n) {
+            const PathAnimation<T> anim = keyed_animation<T>(T(0));
+            check_like_for_like(anim, GlmPath<T>());
+            const std::vector<T> times = sample_times<T>(n, sorted);
+            std::vector<Placement<T>> out(n);
+            time_placements(st, anim, times, sorted, out);
+        });
+        add<T>("path_placement_uniform" + suffix, "glm", n, bytes, [=](auto& st, std::size_t n) {
             const GlmPath<T> glm_path;
             const std::vector<T> times = sample_times<T>(n, sorted);
             std::vector<GlmPositionRotation<T>> out(n);
             time_map(st, n, out, [&](std::size_t i) { return glm_path(times[i]); });
         });
         add<T>("path_pose_follow" + suffix, "orient", n, bytes, [=](auto& st, std::size_t n) {
-            const PathAnimation<T> anim(CatmullRomCurve<T>(path_points_of<T>()),
-                                        PathTiming<T>::key_times(rotation_keys<T>().first),
-                                        PathOrientation<T>::follow_path(Vec3<T>::unit_y()));
+            const PathAnimation<T> anim = follow_animation<T>();
             const std::vector<T> times = sample_times<T>(n, sorted);
             std::vector<Pose<T>> out(n);
-            time_map(st, n, out, [&](std::size_t i) { return anim.sample(times[i]); });
+            time_poses(st, anim, times, sorted, out);
+        });
+        add<T>("path_placement_follow" + suffix, "orient", n, bytes, [=](auto& st, std::size_t n) {
+            const PathAnimation<T> anim = follow_animation<T>();
+            const std::vector<T> times = sample_times<T>(n, sorted);
+            std::vector<Placement<T>> out(n);
+            time_placements(st, anim, times, sorted, out);
         });
     }
 }

@@ -3,12 +3,15 @@
 // a structure of arrays.
 //
 // Element i is track.rotation_at(times[i]) (or track.evaluate(times[i])) bit for bit: the same
-// code per element. Each chunk (each thread) keeps one TrackCursor, so times that stay in one
-// interval, as sorted times mostly do, skip the interval search; the result does not depend on
-// the order of the times. Conventions as the track's: the time unit of its keys, quaternions in
-// the track's hemisphere-aligned sign, angular velocity in the world frame in rad per time unit.
-// Bad input: a time the track refuses (NaN; with OutOfRange::extend, an infinite time or one so
-// far outside the keys that the curve overflows) throws invalid_input naming the element
+// code per element. A chunk (a thread's part) whose times are in non-decreasing order samples
+// through one TrackCursor, so times that stay in one interval skip the interval search; other
+// chunks sample without one (a cursor left by a random previous time is a hint that mostly
+// misses, and its test a branch that mispredicts). Either way the result is the same and does
+// not depend on the order of the times. Conventions as the track's: the time unit of its keys,
+// quaternions in the track's hemisphere-aligned sign, angular velocity in the world frame in rad
+// per time unit. Bad input: a time the track refuses (NaN; with OutOfRange::extend, an infinite
+// time or one so far outside the keys that the curve overflows) throws invalid_input naming the
+// element
 // (`batch::sample: times[i] = …: …`); elements before it are written, the others are not (with
 // several threads, other chunks' elements may be). Every
 // array of a call has the same length (invalid_input otherwise); outputs must not overlap
@@ -26,8 +29,20 @@ ORIENT_BATCH_DIAGNOSTICS_BEGIN
 namespace orient::batch {
 namespace detail {
 
-/// Calls write(i, sample) for i in [0, times.size()) as `policy` splits it, one cursor per chunk;
-/// `derivatives` selects evaluate (with ω) or rotation_at.
+/// Whether [first, last) is in non-decreasing order (no t[i + 1] < t[i]; a NaN compares false, so
+/// it does not break the order: the samplers only use the answer to choose a cursor, which
+/// leaves the results unchanged either way). One pass without an early exit, which vectorises.
+template<class T>
+inline bool in_order(const T* first, const T* last) {
+    bool descends = false;
+    for (const T* p = first; p + 1 < last; ++p)
+        descends |= p[1] < p[0];
+    return !descends;
+}
+
+/// Calls write(i, sample) for i in [0, times.size()) as `policy` splits it, through one cursor
+/// per chunk whose times are in order (file comment); `derivatives` selects evaluate (with ω) or
+/// rotation_at.
 template<Scalar T, class Write>
 inline void sample_track(const RotationTrack<T>& track, std::span<const T> times, bool derivatives,
                          const parallel& policy, const Write& write) {
@@ -36,13 +51,17 @@ inline void sample_track(const RotationTrack<T>& track, std::span<const T> times
         policy, times.size(),
         [&](std::size_t begin, std::size_t end) {
             TrackCursor cursor;
+            const bool ordered = in_order(pt + begin, pt + end);
             std::size_t i = begin;
             try {
                 for (; i < end; ++i) {
                     if (derivatives)
-                        write(i, track.evaluate(pt[i], cursor));
+                        write(i, ordered ? track.evaluate(pt[i], cursor) : track.evaluate(pt[i]));
                     else
-                        write(i, TrackSample<T>{track.rotation_at(pt[i], cursor), {}, {}});
+                        write(i, TrackSample<T>{ordered ? track.rotation_at(pt[i], cursor)
+                                                        : track.rotation_at(pt[i]),
+                                                {},
+                                                {}});
                 }
             } catch (const invalid_input& e) {
                 throw invalid_input(orient::detail::describe("batch::sample: times[", i,

@@ -18,6 +18,10 @@
 //                                    segment), PathAnimation::sample (its angular velocity is a
 //                                    central difference: two more frames per pose)
 //   path_placement_follow/orient     the same, PathAnimation::placement (one frame per pose)
+//   path_placement_*/orient_batch    batch::sample into an array of Placement
+//   (orient/batch/path.hpp:
+//                                    one PathCursor per chunk); orient_soa into position and
+//                                    rotation columns, orient_soa_mt2 the same on two threads
 // Each `_sorted` op is the same on sorted times (orient's through a PathCursor, as a caller
 // sampling in time order would). Registered at static initialisation (this
 // file is a member of the `speed` target; bench/speed.cpp needs no call).
@@ -176,6 +180,37 @@ void check_like_for_like(const PathAnimation<T>& anim, const GlmPath<T>& glm_pat
     }
 }
 
+/// batch::sample of anim at the times (random or sorted) into Placements (layout "orient_batch"),
+/// or into position and rotation columns ("orient_soa"; two threads: "orient_soa_mt2").
+template<class T>
+void add_batch_placements(const std::string& op, std::size_t n, double bytes, bool sorted,
+                          PathAnimation<T> (*make)()) {
+    add<T>(op, "orient_batch", n, bytes, [=](auto& st, std::size_t n) {
+        const PathAnimation<T> anim = make();
+        const std::vector<T> times = sample_times<T>(n, sorted);
+        std::vector<Placement<T>> out(n);
+        for ([[maybe_unused]] auto _ : st)
+            batch::sample<T>(anim, times, std::span(out)), keep(out);
+    });
+    for (const bool mt : {false, true})
+        add<T>(op, mt ? "orient_soa_mt2" : "orient_soa", n, bytes, [=](auto& st, std::size_t n) {
+            const PathAnimation<T> anim = make();
+            const std::vector<T> times = sample_times<T>(n, sorted);
+            VecColumns<T> positions(n);
+            QuatColumns<T> rotations(n);
+            for ([[maybe_unused]] auto _ : st)
+                batch::sample<T>(anim, times,
+                                 batch::Vec3SoA<T>(positions.x, positions.y, positions.z),
+                                 rotations.view(), mt ? two_threads : batch::parallel()),
+                    keep(rotations.x);
+        });
+}
+
+template<class T>
+PathAnimation<T> uniform_keyed_animation() {
+    return keyed_animation<T>(T(0));
+}
+
 template<class T>
 void path_ops(std::size_t n) {
     const double bytes = sizeof(T) + sizeof(Pose<T>);
@@ -200,6 +235,10 @@ void path_ops(std::size_t n) {
             std::vector<GlmPositionRotation<T>> out(n);
             time_map(st, n, out, [&](std::size_t i) { return glm_path(times[i]); });
         });
+        add_batch_placements<T>("path_placement_uniform" + suffix, n, bytes, sorted,
+                                &uniform_keyed_animation<T>);
+        add_batch_placements<T>("path_placement_follow" + suffix, n, bytes, sorted,
+                                &follow_animation<T>);
         add<T>("path_pose_follow" + suffix, "orient", n, bytes, [=](auto& st, std::size_t n) {
             const PathAnimation<T> anim = follow_animation<T>();
             const std::vector<T> times = sample_times<T>(n, sorted);

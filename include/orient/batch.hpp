@@ -10,7 +10,8 @@
 //   to_quat / to_axis_angle / to_rotation_vector (batch/axis_angle.hpp)
 //   to_euler / to_quat with a run-time sequence  (batch/euler.hpp)
 //   nlerp / slerp / slerp_fast (batch/interpolate.hpp)
-//   sample: a RotationTrack at many times (batch/track.hpp)
+//   sample: a RotationTrack at many times (batch/track.hpp), a PathAnimation at many times
+//           (batch/path.hpp)
 #pragma once
 
 #include "batch/axis_angle.hpp"
@@ -18,6 +19,7 @@
 #include "batch/interpolate.hpp"
 #include "batch/loop.hpp"
 #include "batch/normalize.hpp"
+#include "batch/path.hpp"
 #include "batch/product.hpp"
 #include "batch/quaternion_matrix.hpp"
 #include "batch/rotate.hpp"

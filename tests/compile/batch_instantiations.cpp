@@ -63,4 +63,24 @@ template void instantiate_batch_kernels<double>(
     batch::Mat3SoA<double>, std::span<std::array<double, 3>>, std::span<AxisAngle<double>>,
     const RotationTrack<double>&, const batch::parallel&);
 
+template<class T>
+void instantiate_batch_path(const PathAnimation<T>& anim, std::span<const T> t,
+                            std::span<Pose<T>> poses, std::span<Placement<T>> placements,
+                            std::span<Mat4<T>> matrices, batch::Vec3SoA<T> positions,
+                            batch::QuatSoA<T> rotations, const batch::parallel& p) {
+    batch::sample<T>(anim, t, poses, p);
+    batch::sample<T>(anim, t, placements, p);
+    batch::sample<T>(anim, t, matrices, p);
+    batch::sample<T>(anim, t, positions, rotations, p);
+}
+
+template void instantiate_batch_path<float>(const PathAnimation<float>&, std::span<const float>,
+                                            std::span<Pose<float>>, std::span<Placement<float>>,
+                                            std::span<Mat4<float>>, batch::Vec3SoA<float>,
+                                            batch::QuatSoA<float>, const batch::parallel&);
+template void instantiate_batch_path<double>(const PathAnimation<double>&, std::span<const double>,
+                                             std::span<Pose<double>>, std::span<Placement<double>>,
+                                             std::span<Mat4<double>>, batch::Vec3SoA<double>,
+                                             batch::QuatSoA<double>, const batch::parallel&);
+
 } // namespace orient

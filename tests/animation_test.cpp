@@ -152,6 +152,78 @@ TEST(Playback, OnceLoopPingPongAndReverse) {
     EXPECT_LE(max_abs(once.sample(10 * D).position - c.points().back()), 1e-12);
 }
 
+// playback_offset is D times playback_phase (within rounding) in every mode, for both signs of
+// the rate, and exact where the phase is not: at rate ±1 within the first pass, o = t (once,
+// loop, ping-pong) and o = D − t (backwards).
+TEST(Playback, OffsetIsTheClipTimeOfThePhase) {
+    using P = Playback<double>;
+    const double D = 40; // t/D·D is not t for the odd times below
+    for (const PlayMode mode : {PlayMode::once, PlayMode::loop, PlayMode::ping_pong})
+        for (const double rate : {1.0, -1.0, 1.7, -0.3, 0.0})
+            for (const double t : {-7.3, -0.1, 0.0, 1.5, 4.1, 12.3, 39.9, 40.0, 53.7, 131.1}) {
+                const P pb{mode, rate, Easing::linear};
+                const ValueRate<double> o = playback_offset(pb, D, t);
+                const ValueRate<double> p = playback_phase(pb, D, t);
+                EXPECT_NEAR(o.value, D * p.value, 1e-12) << t;
+                EXPECT_NEAR(o.rate, D * p.rate, 1e-13) << t;
+                EXPECT_GE(o.value, 0.0);
+                EXPECT_LE(o.value, D);
+            }
+    int inexact_phases = 0;
+    for (int i = 1; i < 400; ++i) {
+        const double t = 0.1 * i; // in (0, D)
+        for (const PlayMode mode : {PlayMode::once, PlayMode::loop, PlayMode::ping_pong}) {
+            EXPECT_EQ(playback_offset(P{mode, 1, Easing::linear}, D, t).value, t);
+            EXPECT_EQ(playback_offset(P{mode, -1, Easing::linear}, D, t).value, D - t);
+        }
+        inexact_phases += D * playback_phase(P{PlayMode::once, 1, Easing::linear}, D, t).value != t;
+    }
+    EXPECT_GT(inexact_phases, 0); // what the offset is for
+    EXPECT_THROW(playback_offset(P{PlayMode::loop, 1, Easing::linear}, 0.0, 1.0), invalid_input);
+    EXPECT_THROW(playback_offset(P{PlayMode::loop, 1, Easing::linear}, D, std::nan("")),
+                 invalid_input);
+    EXPECT_THROW(playback_offset(P{PlayMode::once, std::nan(""), Easing::linear}, D, 1.0),
+                 invalid_input);
+}
+
+// Key times land on their keys bit for bit: wall time times[k] − times[0] at rate 1 (linear
+// easing, once or loop's first pass) puts the body exactly at point k with the track's key k,
+// for uneven times where τ₀ + D·(t/D) can miss by an ulp (it did for k = 1 with times[0] = 0
+// here, before playback_offset).
+TEST(PathAnimation, KeyTimesLandOnTheKeysExactly) {
+    const CatmullRomCurve<double> c = wiggly_curve();
+    const std::size_t n = c.points().size();
+    const std::vector<Quat<double>> keys{Quat<double>::identity(),
+                                         to_quat(AxisAngle<double>{{0, 1, 0}, 0.7}),
+                                         to_quat(AxisAngle<double>{{1, 0, 0}, 1.1}),
+                                         to_quat(AxisAngle<double>{{0, 0, 1}, -0.4}),
+                                         to_quat(AxisAngle<double>{{0.6, 0.8, 0}, 2.0}),
+                                         to_quat(AxisAngle<double>{{0, 1, 0}, 3.0})};
+    for (const double start : {0.0, 2.5}) {
+        std::vector<double> times;
+        for (std::size_t k = 0; k < n; ++k)
+            times.push_back(start + 0.1 * double(k * k) + 1.3 * double(k));
+        for (const PlayMode mode : {PlayMode::once, PlayMode::loop}) {
+            PathAnimationOptions<double> o;
+            o.playback.mode = mode;
+            const RotationTrack<double> track(times, keys, TrackInterpolation::cubic_spline);
+            const PathAnimation<double> anim(c, PathTiming<double>::key_times(times),
+                                             PathOrientation<double>::keyframed(track), o);
+            // (loop: the last key time is the next pass's start, wall time D gives point 0)
+            for (std::size_t k = 0; k < (mode == PlayMode::loop ? n - 1 : n); ++k) {
+                const double t = times[k] - start;
+                if (t + start != times[k]) continue; // the difference itself rounded
+                const Pose<double> p = anim.sample(t);
+                EXPECT_EQ(p.clip_time, times[k]) << k;
+                EXPECT_EQ(p.parameter, static_cast<double>(k)) << k;
+                EXPECT_EQ(p.position, c.points()[k]) << k;
+                EXPECT_EQ(p.rotation, track.keys()[k]) << k;
+                EXPECT_EQ(anim.placement(t).position, c.points()[k]) << k;
+            }
+        }
+    }
+}
+
 TEST(Easing, EndpointsAndRates) {
     for (Easing e : {Easing::linear, Easing::ease_in, Easing::ease_out, Easing::ease_in_out}) {
         EXPECT_EQ(ease(e, 0.0).value, 0.0);

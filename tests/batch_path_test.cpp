@@ -148,25 +148,21 @@ TYPED_TEST(BatchPath, EqualsTheAnimationElementByElement) {
         }
 }
 
-// At the key times the keyframed animation is at the curve's points, turned by the track's keys:
-// values known without the scalar path. Within rounding, not exactly: the wall time reaches the
-// clip time through the playback's phase, τ = τ₀ + D·(t/D), which can be an ulp off t.
+// At the key times (from 0, at rate 1) the keyframed animation is at the curve's points and
+// turned by the track's keys, bit for bit (position(k) is P_k exactly, the track hits its keys):
+// values known without the scalar path.
 TYPED_TEST(BatchPath, KeyTimesGiveThePointsAndKeys) {
     using T = TypeParam;
-    using std::abs;
     const PathAnimation<T> anim = animations<T>().front();
     const std::vector<T> times = key_times<T>();
     const std::vector<Vec3<T>> points = test_points<T>();
-    const std::vector<Quat<T>> keys = track_keys<T>();
     std::vector<Placement<T>> out(times.size());
     batch::sample<T>(anim, times, std::span(out));
-    const T eps = epsilon<T>();
     for (std::size_t k = 0; k < times.size(); ++k) {
-        const T kt = T(static_cast<double>(k));
-        EXPECT_LE(abs(out[k].parameter - kt), T(4) * eps * (kt + T(1))) << "key " << k;
-        EXPECT_LE(norm(out[k].position - points[k]), T(64) * eps * (norm(points[k]) + T(1)))
-            << "point " << k;
-        EXPECT_LE(orient::test::error_in_eps(out[k].rotation, keys[k]), 16.0) << "key " << k;
+        EXPECT_EQ(out[k].parameter, T(static_cast<double>(k))) << "key " << k;
+        EXPECT_TRUE(out[k].position == points[k]) << "point " << k;
+        EXPECT_TRUE(same(out[k].rotation, anim.orientation().track()->keys()[k])) << "key " << k;
+        EXPECT_LE(orient::test::error_in_eps(out[k].rotation, track_keys<T>()[k]), 1.0);
     }
 }
 

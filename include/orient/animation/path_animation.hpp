@@ -8,7 +8,10 @@
 //
 // Clock. Wall time t → (Playback: mode, rate, easing; animation/playback.hpp) → clip time τ in
 // [τ_start, τ_end], duration D = τ_end − τ_start. Position and a keyframed orientation are both
-// functions of τ, so easing, loop, ping-pong and negative rates act on them together.
+// functions of τ, so easing, loop, ping-pong and negative rates act on them together. With linear
+// easing τ is τ_start plus the playback offset in clip time (playback_offset): at rate 1 the
+// wall time t = times[k] − times[0] gives τ = times[k] exactly where that difference is exact
+// (always for times[0] = 0), so the body is at point k and the track at key k, bit for bit.
 //
 // Position (PathTiming):
 // - key_times: the curve's point k is reached at clip time times[k] (for a closed curve of N
@@ -242,8 +245,17 @@ public:
         return (options_.playback.mode == PlayMode::ping_pong ? T(2) : T(1)) * duration_ / r;
     }
 
-    /// Clip time τ at wall time t and dτ/dt. Throws invalid_input for non-finite t.
+    /// Clip time τ at wall time t and dτ/dt. With linear easing τ = τ_start + playback_offset
+    /// (so at rate ±1 a wall time t within the first pass gives τ_start + t exactly, and key time
+    /// k lands on key k); with another easing τ = τ_start + D·ease(phase). Throws invalid_input
+    /// for non-finite t.
     ValueRate<T> clip_time_at(const T& t) const {
+        if (options_.playback.easing == Easing::linear) {
+            const ValueRate<T> o = playback_offset(options_.playback, duration_, t);
+            T tau = start_ + o.value;
+            if (tau > clip_end()) tau = clip_end();
+            return {tau, o.rate};
+        }
         const ValueRate<T> p = playback_phase(options_.playback, duration_, t);
         const ValueRate<T> e = ease(options_.playback.easing, p.value);
         T tau = start_ + duration_ * e.value;

@@ -17,6 +17,11 @@
 // - ease_out:    e = 1 − (1 − p)³ (the mirror image);
 // - ease_in_out: e = 3p² − 2p³ (smoothstep: at rest at both ends, 1.5× the mean speed mid-way).
 // Easing applies to every pass (in ping-pong each leg eases in and out).
+//
+// playback_offset gives the same position in clip time units, o = D·p ∈ [0, D], computed there
+// (from |rate|·t, not from the phase), so that at rate ±1 a wall time within the first pass comes
+// back exactly (o = t, where D·(t/D) can be an ulp off): PathAnimation takes its clip time from
+// it when the easing is linear, so key times land on their keys.
 #pragma once
 
 #include "../error.hpp"
@@ -61,14 +66,10 @@ struct Playback {
     Easing easing = Easing::linear;
 };
 
-/// The phase p ∈ [0, 1] at wall time t of a clip of duration D played by `playback`, and dp/dt
-/// (0 where `once` holds an end; at the turning points of ping-pong and the jumps of loop, the
-/// rate of the pass that starts there). Throws invalid_input when D is not finite and > 0, or t
-/// or the rate is not finite.
+namespace detail {
+/// playback_phase's and playback_offset's checks (their comments).
 template<Scalar T>
-inline ValueRate<T> playback_phase(const Playback<T>& playback, const T& duration, const T& t) {
-    using std::abs;
-    using std::floor;
+inline void check_playback(const Playback<T>& playback, const T& duration, const T& t) {
     if (!is_finite(duration) || !(duration > T(0)))
         throw invalid_input(
             orient::detail::describe("playback: duration = ", duration, " must be finite and > 0"));
@@ -77,6 +78,18 @@ inline ValueRate<T> playback_phase(const Playback<T>& playback, const T& duratio
     if (!is_finite(playback.rate))
         throw invalid_input(
             orient::detail::describe("playback: rate = ", playback.rate, " is not finite"));
+}
+} // namespace detail
+
+/// The phase p ∈ [0, 1] at wall time t of a clip of duration D played by `playback`, and dp/dt
+/// (0 where `once` holds an end; at the turning points of ping-pong and the jumps of loop, the
+/// rate of the pass that starts there). Throws invalid_input when D is not finite and > 0, or t
+/// or the rate is not finite.
+template<Scalar T>
+inline ValueRate<T> playback_phase(const Playback<T>& playback, const T& duration, const T& t) {
+    using std::abs;
+    using std::floor;
+    detail::check_playback(playback, duration, t);
     const T speed = abs(playback.rate) / duration;
     const T c = speed * t;
     ValueRate<T> f{T(0), speed};
@@ -102,6 +115,45 @@ inline ValueRate<T> playback_phase(const Playback<T>& playback, const T& duratio
     if (f.value < T(0)) f.value = T(0);
     if (f.value > T(1)) f.value = T(1);
     if (playback.rate < T(0)) return {T(1) - f.value, -f.rate};
+    return f;
+}
+
+/// The clip offset o = D·p ∈ [0, D] at wall time t (p: playback_phase's phase, before easing),
+/// computed in clip time units from c = |rate|·t (file comment: at rate ±1 a time within the
+/// first pass comes back exactly), and do/dt (±|rate|, 0 where `once` holds an end). Same
+/// errors as playback_phase.
+template<Scalar T>
+inline ValueRate<T> playback_offset(const Playback<T>& playback, const T& duration, const T& t) {
+    using std::abs;
+    using std::floor;
+    detail::check_playback(playback, duration, t);
+    const T& d = duration;
+    const T speed = abs(playback.rate);
+    const T c = speed * t;
+    ValueRate<T> f{T(0), speed};
+    switch (playback.mode) {
+    case PlayMode::once:
+        if (c < T(0))
+            f = {T(0), T(0)};
+        else if (c > d)
+            f = {d, T(0)};
+        else
+            f = {c, speed};
+        break;
+    case PlayMode::loop:
+        // Within the first pass ⌊c/D⌋ = 0 and o = c exactly.
+        f = {c - d * floor(c / d), speed};
+        break;
+    case PlayMode::ping_pong: {
+        const T m = c - (T(2) * d) * floor(c / (T(2) * d));
+        f = m <= d ? ValueRate<T>{m, speed} : ValueRate<T>{T(2) * d - m, -speed};
+        break;
+    }
+    }
+    // Rounding can put c − D⌊c/D⌋ a hair outside [0, D].
+    if (f.value < T(0)) f.value = T(0);
+    if (f.value > d) f.value = d;
+    if (playback.rate < T(0)) return {d - f.value, -f.rate};
     return f;
 }
 

@@ -376,7 +376,8 @@ void quaternion_ops(std::size_t n) {
 template<class T>
 void representation_ops(std::size_t n) {
     using Q = Quat<T>;
-    const double qb = sizeof(Q), ab = sizeof(AxisAngle<T>), eb = 3 * sizeof(T);
+    const double qb = sizeof(Q), ab = sizeof(AxisAngle<T>), eb = 3 * sizeof(T),
+                 mb = sizeof(Mat3<T>);
 
     // Axis/angle → quaternion and back.
     add<T>("axis_angle_to_quat", "orient", n, ab + qb, [](auto& st, std::size_t n) {
@@ -495,6 +496,28 @@ void representation_ops(std::size_t n) {
                                               mt ? two_threads : batch::parallel()),
                                keep(e0);
                    });
+        // From rotation matrices: orient through the quaternion (scalar and batch,
+        // orient/batch/convert.hpp), Eigen's eulerAngles on the matrix itself.
+        const std::string from_matrix = proper ? "mat3_to_euler_zxz" : "mat3_to_euler_zyx";
+        add<T>(from_matrix, "orient", n, eb + mb, [=](auto& st, std::size_t n) {
+            auto& in = inputs<OrientInputs, T>(n);
+            std::vector<std::array<T, 3>> out(n);
+            time_map(st, n, out, [&](std::size_t i) { return to_euler(in.m[i], s).angles.angles; });
+        });
+        add<T>(from_matrix, "orient_batch", n, eb + mb, [=](auto& st, std::size_t n) {
+            auto& in = inputs<OrientInputs, T>(n);
+            std::vector<std::array<T, 3>> out(n);
+            for ([[maybe_unused]] auto _ : st)
+                batch::to_euler<T>(in.m, s, std::span(out)), keep(out);
+        });
+        add<T>(from_matrix, "eigen", n, eb + mb, [=](auto& st, std::size_t n) {
+            auto& in = inputs<EigenInputs, T>(n);
+            std::vector<EigenVec<T>> out(n);
+            const int second = proper ? 0 : 1, third = proper ? 2 : 0;
+            time_map(st, n, out, [&](std::size_t i) -> EigenVec<T> {
+                return in.m[i].eulerAngles(2, second, third);
+            });
+        });
         add<T>(from, "eigen", n, eb + qb, [=](auto& st, std::size_t n) {
             auto& in = inputs<EigenInputs, T>(n);
             std::vector<EigenVec<T>> out(n);

@@ -56,8 +56,8 @@ if(ORIENT_TEST_NATIVE)
     if(NOT ORIENT_COMPILER_HAS_MARCH_NATIVE)
         message(FATAL_ERROR "ORIENT_TEST_NATIVE: ${CMAKE_CXX_COMPILER} does not accept -march=native")
     endif()
-    foreach(name batch_test batch_angles_test batch_track_test convert_speed_paths_test
-            sincos_test atan2_test)
+    foreach(name batch_test batch_angles_test batch_track_test batch_convert_test
+            convert_speed_paths_test sincos_test atan2_test)
         add_executable(${name}_native ${name}.cpp)
         target_link_libraries(${name}_native PRIVATE orient_test_support)
         target_compile_options(${name}_native PRIVATE -march=native)

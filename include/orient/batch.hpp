@@ -9,12 +9,15 @@
 //   normalize    (batch/normalize.hpp)          to_mat3 / to_quat (batch/quaternion_matrix.hpp)
 //   to_quat / to_axis_angle / to_rotation_vector (batch/axis_angle.hpp)
 //   to_euler / to_quat with a run-time sequence  (batch/euler.hpp)
+//   every other pair (matrices 3×3 and 4×4, axis-angle, rotation vectors, Euler of any sequence
+//   to any), through the quaternion in blocks (batch/convert.hpp)
 //   nlerp / slerp / slerp_fast (batch/interpolate.hpp)
 //   sample: a RotationTrack at many times (batch/track.hpp), a PathAnimation at many times
 //           (batch/path.hpp)
 #pragma once
 
 #include "batch/axis_angle.hpp"
+#include "batch/convert.hpp"
 #include "batch/euler.hpp"
 #include "batch/interpolate.hpp"
 #include "batch/loop.hpp"

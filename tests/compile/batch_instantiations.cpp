@@ -64,6 +64,52 @@ template void instantiate_batch_kernels<double>(
     const RotationTrack<double>&, const batch::parallel&);
 
 template<class T>
+void instantiate_batch_convert(std::span<const Mat3<T>> m3, std::span<const Mat4<T>> m4,
+                               std::span<const AxisAngle<T>> aa,
+                               std::span<const RotationVector<T>> rv,
+                               std::span<const std::array<T, 3>> e, std::span<Quat<T>> q,
+                               std::span<Mat3<T>> om3, std::span<Mat4<T>> om4,
+                               std::span<AxisAngle<T>> oaa, std::span<RotationVector<T>> orv,
+                               std::span<std::array<T, 3>> oe, std::span<bool> locked,
+                               const batch::parallel& p) {
+    batch::to_quat<T>(m4, q, p);
+    batch::to_mat3<T>(m4, om3, p);
+    batch::to_mat3<T>(aa, om3, p);
+    batch::to_mat3<T>(rv, om3, p);
+    batch::to_mat3<T>(e, seq::zyx, om3, p);
+    batch::to_mat4<T>(std::span<const Quat<T>>(q), om4, p);
+    batch::to_mat4<T>(m3, om4, p);
+    batch::to_mat4<T>(aa, om4, p);
+    batch::to_mat4<T>(rv, om4, p);
+    batch::to_mat4<T>(e, seq::ZXZ, om4, p);
+    batch::to_axis_angle<T>(m3, oaa, p);
+    batch::to_axis_angle<T>(m4, oaa, p);
+    batch::to_axis_angle<T>(rv, oaa, p);
+    batch::to_axis_angle<T>(e, seq::XYZ, oaa, p);
+    batch::to_rotation_vector<T>(m3, orv, p);
+    batch::to_rotation_vector<T>(m4, orv, p);
+    batch::to_rotation_vector<T>(aa, orv, p);
+    batch::to_rotation_vector<T>(e, seq::yxy, orv, p);
+    const T tol = default_gimbal_lock_tolerance<T>();
+    batch::to_euler<T>(m3, seq::ZYX, oe, locked, tol, p);
+    batch::to_euler<T>(m4, seq::ZYX, oe, locked, tol, p);
+    batch::to_euler<T>(aa, seq::ZYX, oe, locked, tol, p);
+    batch::to_euler<T>(rv, seq::ZYX, oe, locked, tol, p);
+    batch::to_euler<T>(e, seq::ZYX, seq::zxz, oe, locked, tol, p);
+}
+
+#define ORIENT_INSTANTIATE_BATCH_CONVERT(T)                                                        \
+    template void instantiate_batch_convert<T>(                                                    \
+        std::span<const Mat3<T>>, std::span<const Mat4<T>>, std::span<const AxisAngle<T>>,         \
+        std::span<const RotationVector<T>>, std::span<const std::array<T, 3>>, std::span<Quat<T>>, \
+        std::span<Mat3<T>>, std::span<Mat4<T>>, std::span<AxisAngle<T>>,                           \
+        std::span<RotationVector<T>>, std::span<std::array<T, 3>>, std::span<bool>,                \
+        const batch::parallel&);
+ORIENT_INSTANTIATE_BATCH_CONVERT(float)
+ORIENT_INSTANTIATE_BATCH_CONVERT(double)
+#undef ORIENT_INSTANTIATE_BATCH_CONVERT
+
+template<class T>
 void instantiate_batch_path(const PathAnimation<T>& anim, std::span<const T> t,
                             std::span<Pose<T>> poses, std::span<Placement<T>> placements,
                             std::span<Mat4<T>> matrices, batch::Vec3SoA<T> positions,

@@ -22,40 +22,13 @@
 #include "../animation/path_animation.hpp"
 #include "loop.hpp"
 #include "soa.hpp"
-#include "track.hpp" // detail::in_order
+#include "track.hpp" // detail::sample_times
 
 #include <span>
 
 ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
 namespace orient::batch {
-namespace detail {
-
-/// Calls write(i, at(times[i], cursor)) for i in [0, times.size()) as `policy` splits it: with
-/// one PathCursor per chunk whose times are in order, with nullptr otherwise (file comment); the
-/// element's index and time are added to a refusal's message.
-template<Scalar T, class At, class Write>
-inline void sample_path(std::span<const T> times, const parallel& policy, const At& at,
-                        const Write& write) {
-    const T* pt = times.data();
-    run(
-        policy, times.size(),
-        [&](std::size_t begin, std::size_t end) {
-            PathCursor cursor;
-            PathCursor* const c = in_order(pt + begin, pt + end) ? &cursor : nullptr;
-            std::size_t i = begin;
-            try {
-                for (; i < end; ++i)
-                    write(i, at(pt[i], c));
-            } catch (const invalid_input& e) {
-                throw invalid_input(orient::detail::describe("batch::sample: times[", i,
-                                                             "] = ", pt[i], ": ", e.what()));
-            }
-        },
-        costly_elements_per_thread);
-}
-
-} // namespace detail
 
 /// out[i] = anim.sample(times[i]): the whole pose (position, rotation, velocity, angular
 /// velocity). Throws invalid_input for a non-finite time (file comment) or arrays of different
@@ -65,7 +38,7 @@ inline void sample(const PathAnimation<T>& anim, std::type_identity_t<std::span<
                    std::span<Pose<T>> out, const parallel& policy = parallel()) {
     detail::check_sizes("sample", times.size(), out.size());
     Pose<T>* po = out.data();
-    detail::sample_path(
+    detail::sample_times<PathCursor>(
         times, policy,
         [&](const T& t, PathCursor* c) { return c ? anim.sample(t, *c) : anim.sample(t); },
         [po](std::size_t i, const Pose<T>& p) { po[i] = p; });
@@ -78,7 +51,7 @@ inline void sample(const PathAnimation<T>& anim, std::type_identity_t<std::span<
                    std::span<Placement<T>> out, const parallel& policy = parallel()) {
     detail::check_sizes("sample", times.size(), out.size());
     Placement<T>* po = out.data();
-    detail::sample_path(
+    detail::sample_times<PathCursor>(
         times, policy,
         [&](const T& t, PathCursor* c) { return c ? anim.placement(t, *c) : anim.placement(t); },
         [po](std::size_t i, const Placement<T>& p) { po[i] = p; });
@@ -91,7 +64,7 @@ inline void sample(const PathAnimation<T>& anim, std::type_identity_t<std::span<
                    std::span<Mat4<T>> out, const parallel& policy = parallel()) {
     detail::check_sizes("sample", times.size(), out.size());
     Mat4<T>* po = out.data();
-    detail::sample_path(
+    detail::sample_times<PathCursor>(
         times, policy,
         [&](const T& t, PathCursor* c) { return c ? anim.placement(t, *c) : anim.placement(t); },
         [po](std::size_t i, const Placement<T>& p) { po[i] = to_mat4(p); });
@@ -108,7 +81,7 @@ inline void sample(const PathAnimation<T>& anim, std::type_identity_t<std::span<
     T *px = positions.x.data(), *py = positions.y.data(), *pz = positions.z.data();
     T *qx = rotations.x.data(), *qy = rotations.y.data(), *qz = rotations.z.data(),
       *qw = rotations.w.data();
-    detail::sample_path(
+    detail::sample_times<PathCursor>(
         times, policy,
         [&](const T& t, PathCursor* c) { return c ? anim.placement(t, *c) : anim.placement(t); },
         [=](std::size_t i, const Placement<T>& p) {

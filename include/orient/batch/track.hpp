@@ -40,35 +40,42 @@ inline bool in_order(const T* first, const T* last) {
     return !descends;
 }
 
-/// Calls write(i, sample) for i in [0, times.size()) as `policy` splits it, through one cursor
-/// per chunk whose times are in order (file comment); `derivatives` selects evaluate (with ω) or
-/// rotation_at.
-template<Scalar T, class Write>
-inline void sample_track(const RotationTrack<T>& track, std::span<const T> times, bool derivatives,
-                         const parallel& policy, const Write& write) {
+/// The loop of the samplers at many times (here and batch/path.hpp): for i in [0, times.size())
+/// as `policy` splits it, write(i, at(times[i], c)) with c a Cursor of the chunk when the chunk's
+/// times are in order and nullptr otherwise (file comment); a refusal's message gets the
+/// element's index and time.
+template<class Cursor, Scalar T, class At, class Write>
+inline void sample_times(std::span<const T> times, const parallel& policy, const At& at,
+                         const Write& write) {
     const T* pt = times.data();
     run(
         policy, times.size(),
         [&](std::size_t begin, std::size_t end) {
-            TrackCursor cursor;
-            const bool ordered = in_order(pt + begin, pt + end);
+            Cursor cursor;
+            Cursor* const c = in_order(pt + begin, pt + end) ? &cursor : nullptr;
             std::size_t i = begin;
             try {
-                for (; i < end; ++i) {
-                    if (derivatives)
-                        write(i, ordered ? track.evaluate(pt[i], cursor) : track.evaluate(pt[i]));
-                    else
-                        write(i, TrackSample<T>{ordered ? track.rotation_at(pt[i], cursor)
-                                                        : track.rotation_at(pt[i]),
-                                                {},
-                                                {}});
-                }
+                for (; i < end; ++i)
+                    write(i, at(pt[i], c));
             } catch (const invalid_input& e) {
                 throw invalid_input(orient::detail::describe("batch::sample: times[", i,
                                                              "] = ", pt[i], ": ", e.what()));
             }
         },
         costly_elements_per_thread);
+}
+
+/// sample_times over a track: `derivatives` selects evaluate (with ω) or rotation_at.
+template<Scalar T, class Write>
+inline void sample_track(const RotationTrack<T>& track, std::span<const T> times, bool derivatives,
+                         const parallel& policy, const Write& write) {
+    sample_times<TrackCursor>(
+        times, policy,
+        [&](const T& t, TrackCursor* c) {
+            if (derivatives) return c ? track.evaluate(t, *c) : track.evaluate(t);
+            return TrackSample<T>{c ? track.rotation_at(t, *c) : track.rotation_at(t), {}, {}};
+        },
+        write);
 }
 
 } // namespace detail

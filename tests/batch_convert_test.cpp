@@ -2,10 +2,11 @@
 // other pair of representations (3×3 and 4×4 matrices, axis-angle, rotation vectors, Euler angles
 // of all 24 sequences), against the scalar conversions element by element, compared as rotations
 // (within kBound ε; Euler angles near gimbal lock are ill-conditioned, the rotation they make is
-// not) and with the same gimbal-lock flags; on random rotations and the hard cases (identity,
-// half turns, tiny angles, gimbal lock of Tait–Bryan and proper sequences), lengths across the
-// blocks' edges, several threads, float to quad; 4×4 translations ignored; by hand: a quarter
-// turn about z in each representation; and bad input.
+// not) and with the same gimbal-lock flags, arrays of structures and structures of arrays (and
+// Euler → Euler in place); on random rotations and the hard cases (identity, half turns, tiny
+// angles, gimbal lock of Tait–Bryan and proper sequences), lengths across the blocks' edges,
+// several threads, float to quad; 4×4 translations ignored; by hand: a quarter turn about z in
+// each representation; and bad input.
 #include "support/orient_test.hpp"
 
 #include <orient/batch.hpp>
@@ -269,6 +270,81 @@ TYPED_TEST(BatchConvert, EulerAnglesMatchTheScalarConversionsInEverySequence) {
             EXPECT_LE(apart_in_eps(quat_of(oaa[i]), want), kBound) << from << " → aa " << i;
             EXPECT_LE(apart_in_eps(quat_of(orv[i]), want), kBound) << from << " → rv " << i;
         }
+    }
+}
+
+// The structure-of-arrays forms (matrix → Euler, Euler → matrix, Euler → Euler) against the
+// scalar conversions, and Euler → Euler in place (array of structures and structure of arrays)
+// giving the out-of-place values bit for bit.
+TYPED_TEST(BatchConvert, StructuresOfArraysAndInPlaceMatchTheScalarConversions) {
+    using T = TypeParam;
+    const std::vector<Quat<T>> qs = test_quats<T>(std::is_floating_point_v<T> ? 500 : 30);
+    const std::size_t n = qs.size();
+    std::array<std::vector<T>, 9> mc;
+    for (auto& c : mc)
+        c.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Mat3<T> m = to_mat3(qs[i]);
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                mc[static_cast<std::size_t>(3 * r + c)][i] = m(r, c);
+    }
+    std::array<std::span<T>, 9> ms;
+    for (std::size_t k = 0; k < 9; ++k)
+        ms[k] = mc[k];
+    const batch::Mat3SoA<T> msoa(ms);
+    const auto& all = seq::all;
+    for (std::size_t si = 0; si < all.size(); si += std::is_floating_point_v<T> ? 1 : 5) {
+        const EulerSequence& s = all[si];
+        const EulerSequence& from = all[(si * 5 + 3) % all.size()];
+        std::vector<std::array<T, 3>> in(n);
+        std::vector<T> a(n), b(n), c(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            in[i] = to_euler(qs[i], from).angles.angles;
+            a[i] = in[i][0], b[i] = in[i][1], c[i] = in[i][2];
+        }
+        const batch::EulerAnglesSoA<const T> in_soa{std::span<const T>(a), std::span<const T>(b),
+                                                    std::span<const T>(c)};
+        std::vector<T> o0(n), o1(n), o2(n);
+        const batch::EulerAnglesSoA<T> out(o0, o1, o2);
+        std::unique_ptr<bool[]> lk(new bool[n]);
+        const std::span<bool> locked(lk.get(), n);
+        // Matrix → Euler.
+        batch::to_euler<T>(batch::Mat3SoA<const T>(msoa), s, out, locked,
+                           default_gimbal_lock_tolerance<T>(), batch::parallel(3, 1));
+        for (std::size_t i = 0; i < n; ++i) {
+            const Quat<T> q = to_quat(msoa[i]);
+            EXPECT_LE(apart_in_eps(to_quat(EulerAngles<T>(s, {o0[i], o1[i], o2[i]})), q), kBound)
+                << "mat3 soa → euler " << s << " element " << i;
+            EXPECT_EQ(locked[i], to_euler(q, s).gimbal_lock) << s << " element " << i;
+        }
+        // Euler → Euler, out of place and in place (both layouts).
+        batch::to_euler<T>(in_soa, from, s, out, locked);
+        std::vector<std::array<T, 3>> aos = in, aos_out(n);
+        batch::to_euler<T>(in, from, s, std::span(aos_out));
+        batch::to_euler<T>(aos, from, s, std::span(aos)); // in place
+        std::vector<T> pa = a, pb = b, pc = c;
+        const batch::EulerAnglesSoA<T> place(pa, pb, pc);
+        batch::to_euler<T>(batch::EulerAnglesSoA<const T>(place), from, s, place); // in place
+        for (std::size_t i = 0; i < n; ++i) {
+            const Quat<T> q = to_quat(EulerAngles<T>(from, in[i]));
+            EXPECT_LE(apart_in_eps(to_quat(EulerAngles<T>(s, {o0[i], o1[i], o2[i]})), q), kBound)
+                << "euler soa → euler " << from << " → " << s << " element " << i;
+            EXPECT_EQ(locked[i], to_euler(q, s).gimbal_lock) << s << " element " << i;
+            EXPECT_TRUE(aos[i] == aos_out[i]) << "in place, aos, element " << i;
+            EXPECT_TRUE(pa[i] == o0[i] && pb[i] == o1[i] && pc[i] == o2[i])
+                << "in place, soa, element " << i;
+        }
+        // Euler → matrix.
+        std::array<std::vector<T>, 9> rc;
+        std::array<std::span<T>, 9> rs;
+        for (std::size_t k = 0; k < 9; ++k)
+            rc[k].resize(n), rs[k] = rc[k];
+        const batch::Mat3SoA<T> mout(rs);
+        batch::to_mat3<T>(in_soa, from, mout);
+        for (std::size_t i = 0; i < n; ++i)
+            EXPECT_LE(apart_in_eps(to_quat(mout[i]), to_quat(EulerAngles<T>(from, in[i]))), kBound)
+                << "euler soa → mat3 " << from << " element " << i;
     }
 }
 

@@ -98,6 +98,21 @@ void instantiate_batch_convert(std::span<const Mat3<T>> m3, std::span<const Mat4
     batch::to_euler<T>(e, seq::ZYX, seq::zxz, oe, locked, tol, p);
 }
 
+template<class T>
+void instantiate_batch_convert_soa(batch::Mat3SoA<T> m, batch::EulerAnglesSoA<T> e,
+                                   std::span<bool> locked, const batch::parallel& p) {
+    const T tol = default_gimbal_lock_tolerance<T>();
+    batch::to_euler<T>(batch::Mat3SoA<const T>(m), seq::ZYX, e, locked, tol, p);
+    batch::to_mat3<T>(batch::EulerAnglesSoA<const T>(e), seq::xzx, m, p);
+    batch::to_euler<T>(batch::EulerAnglesSoA<const T>(e), seq::xzx, seq::YXZ, e, locked, tol, p);
+}
+template void instantiate_batch_convert_soa<float>(batch::Mat3SoA<float>,
+                                                   batch::EulerAnglesSoA<float>, std::span<bool>,
+                                                   const batch::parallel&);
+template void instantiate_batch_convert_soa<double>(batch::Mat3SoA<double>,
+                                                    batch::EulerAnglesSoA<double>, std::span<bool>,
+                                                    const batch::parallel&);
+
 #define ORIENT_INSTANTIATE_BATCH_CONVERT(T)                                                        \
     template void instantiate_batch_convert<T>(                                                    \
         std::span<const Mat3<T>>, std::span<const Mat4<T>>, std::span<const AxisAngle<T>>,         \

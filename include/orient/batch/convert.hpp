@@ -16,8 +16,13 @@
 // Preconditions and errors as the legs': valid rotations in (orthonormal matrices, unit axes;
 // any finite rotation vector and Euler angles); an Euler sequence of fewer than three axes, or
 // arrays of different lengths, throw invalid_input naming the call. Outputs must not overlap the
-// inputs. Threads: `policy` splits the elements (costly_elements_per_thread chunks).
-// Array-of-structures layouts only; for structures of arrays, convert to QuatSoA and from it.
+// inputs, except Euler angles to Euler angles exactly in place (the output the very array, or
+// arrays, of the input: each block is read whole before it is written). Threads: `policy` splits
+// the elements (costly_elements_per_thread chunks).
+// Layouts: arrays of orient's types for every pair; structures of arrays (Mat3SoA,
+// EulerAnglesSoA) for matrix → Euler, Euler → matrix and Euler → Euler, the pairs of
+// representations that have them besides the quaternion's own (batch/quaternion_matrix.hpp,
+// euler.hpp).
 #pragma once
 
 #include "axis_angle.hpp"
@@ -131,6 +136,43 @@ inline auto quats_to_euler(const EulerSequence& s, std::span<std::array<T, 3>> a
                            locked.empty() ? std::span<bool>() : locked.subspan(offset, q.size()),
                            lock_tolerance);
     };
+}
+
+/// Elements [b, b + m) of a structure-of-arrays view.
+template<class T>
+inline Mat3SoA<T> part_of(const Mat3SoA<T>& v, std::size_t b, std::size_t m) {
+    std::array<std::span<T>, 9> s;
+    for (std::size_t k = 0; k < 9; ++k)
+        s[k] = v.m[k].subspan(b, m);
+    return Mat3SoA<T>(s);
+}
+template<class T>
+inline EulerAnglesSoA<T> part_of(const EulerAnglesSoA<T>& v, std::size_t b, std::size_t m) {
+    return EulerAnglesSoA<T>(v.first.subspan(b, m), v.second.subspan(b, m), v.third.subspan(b, m));
+}
+
+/// through_quaternion for structures of arrays: to_q(b, m, q) fills the quaternion block q
+/// (QuatSoA<T>, four component arrays on the stack) from source elements [b, b + m), then
+/// from_q(b, m, q) writes target elements [b, b + m) from it.
+template<Scalar T, class ToQuat, class FromQuat>
+inline void through_quaternion_soa(std::string_view call, std::size_t n, std::size_t n_out,
+                                   const parallel& policy, const ToQuat& to_q,
+                                   const FromQuat& from_q) {
+    check_sizes(call, n, n_out);
+    run(
+        policy, n,
+        [&](std::size_t begin, std::size_t end) {
+            constexpr std::size_t B = angle_block;
+            alignas(64) std::array<T, B> x, y, z, w;
+            for (std::size_t b = begin; b < end; b += B) {
+                const std::size_t m = std::min(B, end - b);
+                const QuatSoA<T> q(std::span<T>(x.data(), m), std::span<T>(y.data(), m),
+                                   std::span<T>(z.data(), m), std::span<T>(w.data(), m));
+                to_q(b, m, q);
+                from_q(b, m, QuatSoA<const T>(q));
+            }
+        },
+        costly_elements_per_thread);
 }
 
 /// Checks the lengths and the sequences of a call to Euler angles (before any block runs).
@@ -414,6 +456,65 @@ inline void to_euler(std::type_identity_t<std::span<const std::array<T, 3>>> ang
     detail::check_euler_call("to_euler", angles.size(), out.size(), locked.size(), to);
     detail::through_quaternion<T>("to_euler", angles, out, policy, detail::euler_to_quats<T>(from),
                                   detail::quats_to_euler<T>(to, out, locked, lock_tolerance));
+}
+
+// ---- structures of arrays -----------------------------------------------------------------------
+
+/// The to_euler of 3×3 matrices above, structures of arrays (out.first/second/third: the angles in
+/// the letters' order; locked as above).
+template<Scalar T>
+inline void to_euler(std::type_identity_t<Mat3SoA<const T>> m, const EulerSequence& s,
+                     const EulerAnglesSoA<T>& out, std::span<bool> locked = {},
+                     std::type_identity_t<T> lock_tolerance = default_gimbal_lock_tolerance<T>(),
+                     const parallel& policy = parallel()) {
+    detail::check_euler_call("to_euler", m.size(), out.size(), locked.size(), s);
+    detail::through_quaternion_soa<T>(
+        "to_euler", m.size(), out.size(), policy,
+        [&](std::size_t b, std::size_t n, const QuatSoA<T>& q) {
+            batch::to_quat<T>(detail::part_of(m, b, n), q);
+        },
+        [&](std::size_t b, std::size_t n, const QuatSoA<const T>& q) {
+            batch::to_euler<T>(q, s, detail::part_of(out, b, n),
+                               locked.empty() ? std::span<bool>() : locked.subspan(b, n),
+                               lock_tolerance);
+        });
+}
+
+/// The to_mat3 of Euler angles above, structures of arrays.
+template<Scalar T>
+inline void to_mat3(std::type_identity_t<EulerAnglesSoA<const T>> angles, const EulerSequence& s,
+                    const Mat3SoA<T>& out, const parallel& policy = parallel()) {
+    detail::check_three_axis("to_mat3", s);
+    detail::through_quaternion_soa<T>(
+        "to_mat3", angles.size(), out.size(), policy,
+        [&](std::size_t b, std::size_t n, const QuatSoA<T>& q) {
+            batch::to_quat<T>(detail::part_of(angles, b, n), s, q);
+        },
+        [&](std::size_t b, std::size_t n, const QuatSoA<const T>& q) {
+            batch::to_mat3<T>(q, detail::part_of(out, b, n));
+        });
+}
+
+/// The to_euler of Euler angles above (sequence `from` to `to`), structures of arrays; `out` may
+/// be the very arrays of `angles` (in place).
+template<Scalar T>
+inline void to_euler(std::type_identity_t<EulerAnglesSoA<const T>> angles,
+                     const EulerSequence& from, const EulerSequence& to,
+                     const EulerAnglesSoA<T>& out, std::span<bool> locked = {},
+                     std::type_identity_t<T> lock_tolerance = default_gimbal_lock_tolerance<T>(),
+                     const parallel& policy = parallel()) {
+    detail::check_three_axis("to_euler", from);
+    detail::check_euler_call("to_euler", angles.size(), out.size(), locked.size(), to);
+    detail::through_quaternion_soa<T>(
+        "to_euler", angles.size(), out.size(), policy,
+        [&](std::size_t b, std::size_t n, const QuatSoA<T>& q) {
+            batch::to_quat<T>(detail::part_of(angles, b, n), from, q);
+        },
+        [&](std::size_t b, std::size_t n, const QuatSoA<const T>& q) {
+            batch::to_euler<T>(q, to, detail::part_of(out, b, n),
+                               locked.empty() ? std::span<bool>() : locked.subspan(b, n),
+                               lock_tolerance);
+        });
 }
 
 } // namespace orient::batch

@@ -5,24 +5,24 @@
 // Each call converts its arrays in blocks of detail::angle_block (256) elements: the block's
 // quaternions, in an array on the stack (in L1), from the batch to_quat of the source, then the
 // batch conversion from the quaternion to the target (orient/batch/quaternion_matrix.hpp,
-// axis_angle.hpp, euler.hpp), so no array of n quaternions is allocated. Element i is within a
-// few ulps of the scalar to_X(in[i]) (each leg is within its kernel's bound of the scalar leg;
-// for other types than float and double, bit for bit), and, as a rotation, within a few ε of
-// it: Euler angles near gimbal lock, where the angles are ill-conditioned, are compared as
-// rotations. Conventions are the scalar conversions': unit axes, angles in radians, axis-angle
-// angle in [0, π], |rotation vector| ≤ π, matrices acting on column vectors, a 4×4 with zero
-// translation (from a 4×4, its upper-left 3×3; the translation is ignored), Euler angles in the
-// letters' order of their sequence.
-// Preconditions and errors as the legs': valid rotations in (orthonormal matrices, unit axes;
-// any finite rotation vector and Euler angles); an Euler sequence of fewer than three axes, or
-// arrays of different lengths, throw invalid_input naming the call. Outputs must not overlap the
+// axis_angle.hpp, euler.hpp), so no array of n quaternions is allocated. Element i is, as a
+// rotation, within a few ε of the scalar to_X(in[i]) (each leg is within its kernel's bound of
+// the scalar leg: tests/batch_convert_test.cpp asserts 24 ε), and it has the scalar's gimbal-lock
+// flag but within rounding of the lock threshold (batch::to_euler's decision). Component by
+// component it is as close where the target is well conditioned; Euler angles near gimbal lock and
+// the axis of a tiny angle are not (a few ε of rotation move them far, in any implementation).
+// Conventions are the scalar conversions': unit axes, angles in radians, axis-angle angle in [0,
+// π], |rotation vector| ≤ π, matrices acting on column vectors, a 4×4 with zero translation (from a
+// 4×4, its upper-left 3×3; the translation is ignored), Euler angles in the letters' order of their
+// sequence. Preconditions and errors as the legs': valid rotations in (orthonormal matrices, unit
+// axes; any finite rotation vector and Euler angles); an Euler sequence of fewer than three axes,
+// or arrays of different lengths, throw invalid_input naming the call. Outputs must not overlap the
 // inputs, except Euler angles to Euler angles exactly in place (the output the very array, or
 // arrays, of the input: each block is read whole before it is written). Threads: `policy` splits
-// the elements (costly_elements_per_thread chunks).
-// Layouts: arrays of orient's types for every pair; structures of arrays (Mat3SoA,
-// EulerAnglesSoA) for matrix → Euler, Euler → matrix and Euler → Euler, the pairs of
-// representations that have them besides the quaternion's own (batch/quaternion_matrix.hpp,
-// euler.hpp).
+// the elements (costly_elements_per_thread chunks). Layouts: arrays of orient's types for every
+// pair; structures of arrays (Mat3SoA, EulerAnglesSoA) for matrix → Euler, Euler → matrix and Euler
+// → Euler, the pairs of representations that have them besides the quaternion's own
+// (batch/quaternion_matrix.hpp, euler.hpp).
 #pragma once
 
 #include "axis_angle.hpp"

@@ -184,6 +184,20 @@ TEST(Playback, OffsetIsTheClipTimeOfThePhase) {
                  invalid_input);
     EXPECT_THROW(playback_offset(P{PlayMode::once, std::nan(""), Easing::linear}, D, 1.0),
                  invalid_input);
+    // A huge rate times a huge time overflows: refused, not a NaN clip time (both functions, and
+    // so PathAnimation::sample with any easing).
+    for (const Easing e : {Easing::linear, Easing::ease_in}) {
+        const P huge{PlayMode::loop, 1e300, e};
+        EXPECT_THROW(playback_offset(huge, D, 1e10), invalid_input);
+        EXPECT_THROW(playback_phase(huge, D, 1e10), invalid_input);
+        PathAnimationOptions<double> o;
+        o.playback = huge;
+        const PathAnimation<double> anim(wiggly_curve(), PathTiming<double>::constant_speed(D),
+                                         PathOrientation<double>::yaw_only({0, 1, 0}), o);
+        EXPECT_THROW(anim.sample(1e10), invalid_input);
+        EXPECT_THROW(anim.placement(-1e10), invalid_input);
+        EXPECT_TRUE(is_finite(anim.sample(1e-300).position)); // a large but finite c is fine
+    }
 }
 
 // Key times land on their keys bit for bit: wall time times[k] − times[0] at rate 1 (linear

@@ -67,6 +67,17 @@ struct Playback {
 };
 
 namespace detail {
+/// The passes played, c = speed·t, refused when it overflows (a huge rate times a huge time):
+/// its pass would be NaN.
+template<Scalar T>
+inline T checked_passes(const T& speed, const T& t, const T& rate) {
+    const T c = speed * t;
+    if (!is_finite(c))
+        throw invalid_input(orient::detail::describe("playback: rate ", rate, " × time ", t,
+                                                     " overflows the clip time"));
+    return c;
+}
+
 /// playback_phase's and playback_offset's checks (their comments).
 template<Scalar T>
 inline void check_playback(const Playback<T>& playback, const T& duration, const T& t) {
@@ -83,15 +94,15 @@ inline void check_playback(const Playback<T>& playback, const T& duration, const
 
 /// The phase p ∈ [0, 1] at wall time t of a clip of duration D played by `playback`, and dp/dt
 /// (0 where `once` holds an end; at the turning points of ping-pong and the jumps of loop, the
-/// rate of the pass that starts there). Throws invalid_input when D is not finite and > 0, or t
-/// or the rate is not finite.
+/// rate of the pass that starts there). Throws invalid_input when D is not finite and > 0, t or
+/// the rate is not finite, or rate·t overflows.
 template<Scalar T>
 inline ValueRate<T> playback_phase(const Playback<T>& playback, const T& duration, const T& t) {
     using std::abs;
     using std::floor;
     detail::check_playback(playback, duration, t);
     const T speed = abs(playback.rate) / duration;
-    const T c = speed * t;
+    const T c = detail::checked_passes(speed, t, playback.rate);
     ValueRate<T> f{T(0), speed};
     switch (playback.mode) {
     case PlayMode::once:
@@ -129,7 +140,7 @@ inline ValueRate<T> playback_offset(const Playback<T>& playback, const T& durati
     detail::check_playback(playback, duration, t);
     const T& d = duration;
     const T speed = abs(playback.rate);
-    const T c = speed * t;
+    const T c = detail::checked_passes(speed, t, playback.rate);
     ValueRate<T> f{T(0), speed};
     switch (playback.mode) {
     case PlayMode::once:

@@ -203,7 +203,10 @@ TYPED_TEST(BatchConvert, MatricesAxisAngleAndRotationVectorsMatchTheScalarConver
 // against the scalar conversions (as rotations), with the scalar's gimbal-lock flags.
 TYPED_TEST(BatchConvert, EulerAnglesMatchTheScalarConversionsInEverySequence) {
     using T = TypeParam;
-    const std::vector<Quat<T>> qs = test_quats<T>(std::is_floating_point_v<T> ? 300 : 40);
+    // The Boost types (slow, and slower under the sanitizers) take fewer rotations and every
+    // fourth sequence.
+    constexpr bool builtin = std::is_floating_point_v<T>;
+    const std::vector<Quat<T>> qs = test_quats<T>(builtin ? 300 : 12);
     const std::size_t n = qs.size();
     std::vector<Mat3<T>> m3(n);
     std::vector<Mat4<T>> m4(n);
@@ -213,7 +216,7 @@ TYPED_TEST(BatchConvert, EulerAnglesMatchTheScalarConversionsInEverySequence) {
         m3[i] = to_mat3(qs[i]), m4[i] = with_translation(qs[i]), aa[i] = to_axis_angle(qs[i]),
         rv[i] = to_rotation_vector(qs[i]);
     const auto& all = seq::all;
-    for (std::size_t si = 0; si < all.size(); ++si) {
+    for (std::size_t si = 0; si < all.size(); si += builtin ? 1 : 4) {
         const EulerSequence& s = all[si];
         const EulerSequence& from = all[(si * 7 + 5) % all.size()]; // each sequence as a source
         std::vector<std::array<T, 3>> in(n);

@@ -18,10 +18,10 @@
 // - ease_in_out: e = 3p² − 2p³ (smoothstep: at rest at both ends, 1.5× the mean speed mid-way).
 // Easing applies to every pass (in ping-pong each leg eases in and out).
 //
-// playback_offset gives the same position in clip time units, o = D·p ∈ [0, D], computed there
-// (from |rate|·t, not from the phase), so that at rate ±1 a wall time within the first pass comes
-// back exactly (o = t, where D·(t/D) can be an ulp off): PathAnimation takes its clip time from
-// it when the easing is linear, so key times land on their keys.
+// playback_offset computes the position in clip time units, o = D·p ∈ [0, D], from |rate|·t (the
+// phase is o/D), so that at rate ±1 a wall time within the first pass comes back exactly (o = t,
+// where D·(t/D) can be an ulp off): PathAnimation takes its clip time from it when the easing is
+// linear, so key times land on their keys.
 #pragma once
 
 #include "../error.hpp"
@@ -67,10 +67,10 @@ struct Playback {
 };
 
 namespace detail {
-/// The passes played, c = speed·t, refused when it overflows (a huge rate times a huge time):
-/// its pass would be NaN.
+/// The clip time played, c = |rate|·t, refused when it overflows (a huge rate times a huge
+/// time): its place in the pass would be NaN.
 template<Scalar T>
-inline T checked_passes(const T& speed, const T& t, const T& rate) {
+inline T checked_played(const T& speed, const T& t, const T& rate) {
     const T c = speed * t;
     if (!is_finite(c))
         throw invalid_input(orient::detail::describe("playback: rate ", rate, " × time ", t,
@@ -78,7 +78,7 @@ inline T checked_passes(const T& speed, const T& t, const T& rate) {
     return c;
 }
 
-/// playback_phase's and playback_offset's checks (their comments).
+/// playback_offset's checks (its comment).
 template<Scalar T>
 inline void check_playback(const Playback<T>& playback, const T& duration, const T& t) {
     if (!is_finite(duration) || !(duration > T(0)))
@@ -92,47 +92,12 @@ inline void check_playback(const Playback<T>& playback, const T& duration, const
 }
 } // namespace detail
 
-/// The phase p ∈ [0, 1] at wall time t of a clip of duration D played by `playback`, and dp/dt
-/// (0 where `once` holds an end; at the turning points of ping-pong and the jumps of loop, the
-/// rate of the pass that starts there). Throws invalid_input when D is not finite and > 0, t or
-/// the rate is not finite, or rate·t overflows.
-template<Scalar T>
-inline ValueRate<T> playback_phase(const Playback<T>& playback, const T& duration, const T& t) {
-    using std::abs;
-    using std::floor;
-    detail::check_playback(playback, duration, t);
-    const T speed = abs(playback.rate) / duration;
-    const T c = detail::checked_passes(speed, t, playback.rate);
-    ValueRate<T> f{T(0), speed};
-    switch (playback.mode) {
-    case PlayMode::once:
-        if (c < T(0))
-            f = {T(0), T(0)};
-        else if (c > T(1))
-            f = {T(1), T(0)};
-        else
-            f = {c, speed};
-        break;
-    case PlayMode::loop:
-        f = {c - floor(c), speed};
-        break;
-    case PlayMode::ping_pong: {
-        const T m = c - T(2) * floor(c / T(2));
-        f = m <= T(1) ? ValueRate<T>{m, speed} : ValueRate<T>{T(2) - m, -speed};
-        break;
-    }
-    }
-    // Rounding can put c − ⌊c⌋ a hair outside [0, 1].
-    if (f.value < T(0)) f.value = T(0);
-    if (f.value > T(1)) f.value = T(1);
-    if (playback.rate < T(0)) return {T(1) - f.value, -f.rate};
-    return f;
-}
-
-/// The clip offset o = D·p ∈ [0, D] at wall time t (p: playback_phase's phase, before easing),
-/// computed in clip time units from c = |rate|·t (file comment: at rate ±1 a time within the
-/// first pass comes back exactly), and do/dt (±|rate|, 0 where `once` holds an end). Same
-/// errors as playback_phase.
+/// The clip offset o ∈ [0, D] at wall time t (how far into the clip, before easing: D times the
+/// phase of the file comment), computed in clip time units from c = |rate|·t (at rate ±1 a time
+/// within the first pass comes back exactly), and do/dt (±|rate|; 0 where `once` holds an end;
+/// at the turning points of ping-pong and the jumps of loop, the rate of the pass that starts
+/// there). Throws invalid_input when D is not finite and > 0, t or the rate is not finite, or
+/// rate·t overflows.
 template<Scalar T>
 inline ValueRate<T> playback_offset(const Playback<T>& playback, const T& duration, const T& t) {
     using std::abs;
@@ -140,7 +105,7 @@ inline ValueRate<T> playback_offset(const Playback<T>& playback, const T& durati
     detail::check_playback(playback, duration, t);
     const T& d = duration;
     const T speed = abs(playback.rate);
-    const T c = detail::checked_passes(speed, t, playback.rate);
+    const T c = detail::checked_played(speed, t, playback.rate);
     ValueRate<T> f{T(0), speed};
     switch (playback.mode) {
     case PlayMode::once:
@@ -166,6 +131,14 @@ inline ValueRate<T> playback_offset(const Playback<T>& playback, const T& durati
     if (f.value > d) f.value = d;
     if (playback.rate < T(0)) return {d - f.value, -f.rate};
     return f;
+}
+
+/// The phase p = o/D ∈ [0, 1] at wall time t of a clip of duration D played by `playback`
+/// (o: playback_offset), and dp/dt. Same errors as playback_offset.
+template<Scalar T>
+inline ValueRate<T> playback_phase(const Playback<T>& playback, const T& duration, const T& t) {
+    const ValueRate<T> o = playback_offset(playback, duration, t);
+    return {o.value / duration, o.rate / duration}; // o ≤ D, so p ≤ 1
 }
 
 } // namespace orient

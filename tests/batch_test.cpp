@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace {
@@ -716,6 +717,54 @@ TYPED_TEST(BatchThreadsTest, SeveralThreadsGiveTheSameBitsAsOne) {
                 expect_same(r2[i], r1[i], "rotate, threads", i);
                 expect_same(e2[i], e1[i], "to_euler, threads", i);
             }
+        }
+    }
+}
+
+template<class T>
+class BatchBlocksTest : public ::testing::Test {};
+TYPED_TEST_SUITE(BatchBlocksTest, FloatTypes);
+
+// The array-of-structures matrix kernels move matrices into element arrays and back in SIMD
+// registers (orient/batch/matrix_elements.hpp): every count of a block, at every offset into an
+// array, moves each value exactly and reads and writes nothing outside its matrices (the loads
+// from arrays of exactly `count` matrices, which ASan checks; the stores between guard values).
+TYPED_TEST(BatchBlocksTest, MatrixElementsMoveExactlyAndStayInsideTheirMatrices) {
+    using T = TypeParam;
+    namespace bd = orient::batch::detail;
+    // Distinct values: element (r, c) of matrix e is e + (3r + c)/16 (exact in float for e < 2^19).
+    const auto value = [](std::size_t e, std::size_t k) { return T(e) + T(k) / T(16); };
+    const T guard = T(-12345.5);
+    for (std::size_t count = 0; count <= bd::aos_block; ++count) {
+        std::vector<Mat3<T>> a(count);
+        for (std::size_t e = 0; e < count; ++e)
+            for (std::size_t k = 0; k < 9; ++k)
+                a[e].m[k / 3][k % 3] = value(e, k);
+        // On the heap: GCC 12.2 at -O2 gave a 9 KB block declared in this loop the stack slot of
+        // a GoogleTest assertion result in the loop below (its expansion's partition map lists
+        // both in one partition; -fstack-reuse=none or a block declared outside the loop avoids
+        // it), and the result's bytes overwrote the first two elements.
+        const auto owned = std::make_unique<bd::Mat3Block<T>>();
+        bd::Mat3Block<T>& block = *owned;
+        block.load(a.data(), count);
+        for (std::size_t e = 0; e < count; ++e)
+            for (std::size_t k = 0; k < 9; ++k)
+                ASSERT_EQ(block.m[k][e], value(e, k))
+                    << "load, count " << count << ", matrix " << e << ", element " << k;
+        // Stored into the middle of an array of guard matrices, from every offset 0..3.
+        for (std::size_t offset = 0; offset < 4; ++offset) {
+            Mat3<T> g;
+            for (std::size_t k = 0; k < 9; ++k)
+                g.m[k / 3][k % 3] = guard;
+            std::vector<Mat3<T>> out(count + offset + 1, g);
+            block.store(out.data() + offset, count);
+            for (std::size_t e = 0; e < out.size(); ++e)
+                for (std::size_t k = 0; k < 9; ++k) {
+                    const bool written = e >= offset && e < offset + count;
+                    ASSERT_EQ(out[e].m[k / 3][k % 3], written ? value(e - offset, k) : guard)
+                        << "store, count " << count << ", offset " << offset << ", matrix " << e
+                        << ", element " << k;
+                }
         }
     }
 }

@@ -8,7 +8,8 @@
 // they keep it scalar, and a scalar branch-free kernel is slower than the branchy scalar function
 // it replaces (measured, float: to_quat(Mat3) 25 ns per element against the scalar loop's 11,
 // to_mat3 4.6 against 3.5). Copying to and from the blocks costs a few cycles per element (the
-// copies of quaternions vectorise, those of matrices do not), so the kernels whose direct loop
+// compilers vectorise the copies of quaternions; those of matrices are written in SIMD registers,
+// orient/batch/matrix_elements.hpp), so the kernels whose direct loop
 // vectorises well (products, rotations of vectors) keep it. Results are those of the
 // structure-of-arrays form, element by element.
 // Only for float and double (the types the kernels vectorise); other scalar types keep their
@@ -18,6 +19,7 @@
 #include "../matrix.hpp"
 #include "../quaternion.hpp"
 #include "always_inline.hpp"
+#include "matrix_elements.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -66,13 +68,22 @@ template<class T>
 struct Mat3Block {
     alignas(64) T m[9][aos_block];
 
+    /// Elements of a[0, count) into the block (count ≤ aos_block): whole groups in SIMD
+    /// registers where the target has them (orient/batch/matrix_elements.hpp), the rest one by one.
     ORIENT_BATCH_ALWAYS_INLINE void load(const Mat3<T>* a, std::size_t count) {
-        for (std::size_t e = 0; e < count; ++e)
+        T* rows[9];
+        for (std::size_t k = 0; k < 9; ++k)
+            rows[k] = m[k];
+        for (std::size_t e = load_matrix_elements<T>(a, count, rows); e < count; ++e)
             for (std::size_t k = 0; k < 9; ++k)
                 m[k][e] = a[e].m[k / 3][k % 3];
     }
+    /// The block's first count matrices into a[0, count).
     ORIENT_BATCH_ALWAYS_INLINE void store(Mat3<T>* a, std::size_t count) const {
-        for (std::size_t e = 0; e < count; ++e)
+        const T* rows[9];
+        for (std::size_t k = 0; k < 9; ++k)
+            rows[k] = m[k];
+        for (std::size_t e = store_matrix_elements<T>(rows, count, a); e < count; ++e)
             for (std::size_t k = 0; k < 9; ++k)
                 a[e].m[k / 3][k % 3] = m[k][e];
     }

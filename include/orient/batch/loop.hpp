@@ -52,8 +52,9 @@ namespace orient::batch {
 enum class stores {
     /// Non-temporal stores for an output of detail::streaming_threshold_bytes() or more (about
     /// the size of the cache) that is not written in place, by the kernels that measured faster
-    /// so (all but quaternion → matrix, and in double the structure-of-arrays matrix →
-    /// quaternion and fast slerp: detail::streams_output); ordinary stores otherwise.
+    /// so (all but the structure-of-arrays quaternion → matrix, and in double the
+    /// structure-of-arrays matrix → quaternion and fast slerp: detail::streams_output); ordinary
+    /// stores otherwise.
     automatic,
     /// Ordinary stores: the output ends up in the cache, as far as it fits (for an output that
     /// is read again soon).

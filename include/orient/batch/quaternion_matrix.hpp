@@ -100,9 +100,11 @@ inline void to_mat3(std::type_identity_t<std::span<const Quat<T>>> q, std::span<
     detail::check_sizes("to_mat3", q.size(), out.size());
     const Quat<T>* pq = q.data();
     Mat3<T>* po = out.data();
-    // Never in place (matrices from quaternions), and not streamed by default: measured slower
-    // (N = 4,000,000 float: 2.46 → 3.06 ns per element), as for the structure-of-arrays form.
-    const bool stream = detail::streams_output(policy, out.size_bytes(), false, false);
+    // Never in place (matrices from quaternions). Streamed by default since the matrices are
+    // stored from SIMD registers (orient/batch/matrix_elements.hpp): N = 4,000,000, interleaved
+    // runs, ms per call, ordinary stores → streamed: float 8.7 → 6.6, double 15.4 → 11.6 (with
+    // the element-by-element stores it had been slower streamed: 2.46 → 3.06 ns per element).
+    const bool stream = detail::streams_output(policy, out.size_bytes(), false);
     detail::run_writing(
         policy, q.size(), detail::cheap_elements_per_thread, stream,
         [=](std::size_t first, std::size_t n, Mat3<T>* r) {

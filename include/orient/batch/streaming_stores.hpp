@@ -91,9 +91,9 @@ inline std::size_t streaming_threshold_bytes() {
 /// (`kernel_streams`), the output is at least streaming_threshold_bytes and it is not written in
 /// place (an output that is one of the inputs is in the cache already when it is written, where
 /// streaming gains nothing). Every kernel streams by default but those measured slower streamed
-/// (on the benchmark machine, N = 4,000,000): quaternion → matrix (nine output arrays), and in
-/// double the structure-of-arrays matrix → quaternion and fast slerp, which are nearly
-/// compute-bound there. Each says so where it calls this.
+/// (on the benchmark machine, N = 4,000,000): the structure-of-arrays quaternion → matrix (nine
+/// output arrays), and in double the structure-of-arrays matrix → quaternion and fast slerp,
+/// which are nearly compute-bound there. Each says so where it calls this.
 inline bool streams_output(const parallel& policy, std::size_t output_bytes, bool in_place,
                            bool kernel_streams = true) {
     if (!has_streaming_stores) return false;

@@ -69,6 +69,24 @@ if(ORIENT_TEST_NATIVE)
     endforeach()
 endif()
 
+# Built without AVX2 on x86-64, the batch angle conversions run kernels compiled for AVX2 when
+# the processor has it (runtime dispatch, orient/batch/vector_target.hpp), and the tests above
+# take that path on such a processor. The path of processors without AVX2 (the scalar
+# conversions element by element on baseline x86-64, the SSE4.1 kernels on x86-64-v2) is tested
+# by the same programs built with the dispatch off, <name>_no_dispatch (test names end in
+# " (no dispatch)").
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    foreach(name batch_test batch_angles_test)
+        add_executable(${name}_no_dispatch ${name}.cpp)
+        target_link_libraries(${name}_no_dispatch PRIVATE orient_test_support)
+        target_compile_definitions(${name}_no_dispatch PRIVATE ORIENT_BATCH_NO_RUNTIME_DISPATCH)
+        orient_test_optimization(${name}_no_dispatch)
+        target_precompile_headers(${name}_no_dispatch REUSE_FROM orient_test_pch)
+        gtest_discover_tests(${name}_no_dispatch TEST_SUFFIX " (no dispatch)"
+            DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+    endforeach()
+endif()
+
 # The package works from another project: installed (find_package) and as a subdirectory.
 add_test(NAME install_find_package
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -333,7 +333,7 @@ std::vector<std::array<T, 3>> test_euler_angles(const EulerSequence& s, std::siz
 /// two agree bit for bit (where the compiler cannot contract either differently).
 template<class T>
 constexpr bool kernel_is_the_scalar =
-    orient::detail::sincos_lanes_preferred<T>&& orient::batch::detail::euler_vectorised<T> &&
+    orient::detail::sincos_lanes_preferred<T>&& orient::batch::detail::angle_kernels_vectorise<T> &&
     !orient::test::fp_contraction_possible;
 
 TYPED_TEST(BatchAngles, EulerToQuatMatchesScalarInEverySequence) {

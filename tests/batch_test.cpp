@@ -12,8 +12,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <memory>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace {
@@ -33,10 +36,13 @@ namespace batch = orient::batch;
 constexpr bool contraction_possible = orient::test::fp_contraction_possible;
 
 /// Whether the batch angle conversions (Euler both ways, axis-angle, rotation vectors) run their
-/// vectorised kernels for T: the library's own answer (not on baseline x86-64, where they call
-/// the scalar conversions, and then the same bits are expected).
+/// vectorised kernels for T in this program: the library's own answer (compiled for a target
+/// that vectorises them, or for AVX2 by runtime dispatch on a processor that has it; otherwise
+/// they call the scalar conversions, and then the same bits are expected).
 template<class T>
-constexpr bool detail_vectorised = orient::batch::detail::angles_vectorised<T>;
+bool detail_vectorised() {
+    return orient::batch::detail::angle_kernels_run<T>();
+}
 
 using orient::test::same_bits;
 
@@ -103,7 +109,7 @@ void expect_same(const Mat3<T>& a, const Mat3<T>& b, const char* what, std::size
 /// batch_angles_test.cpp measures the worst cases), the same bits for the other types.
 template<class T>
 void expect_close(const Quat<T>& a, const Quat<T>& b, const char* what, std::size_t i) {
-    if (!detail_vectorised<T>) return expect_same(a, b, what, i);
+    if (!detail_vectorised<T>()) return expect_same(a, b, what, i);
     if (!orient::is_finite(a) && !orient::is_finite(b)) return;
     const T d = std::min(orient::max_abs(a - b), orient::max_abs(a + b));
     EXPECT_LE(d / orient::epsilon<T>(), T(4))
@@ -111,7 +117,7 @@ void expect_close(const Quat<T>& a, const Quat<T>& b, const char* what, std::siz
 }
 template<class T>
 void expect_close(const Vec3<T>& a, const Vec3<T>& b, const char* what, std::size_t i) {
-    if (!detail_vectorised<T>) return expect_same(a, b, what, i);
+    if (!detail_vectorised<T>()) return expect_same(a, b, what, i);
     const T s = T(1) + orient::max_abs(b);
     EXPECT_LE(orient::max_abs(a - b) / (orient::epsilon<T>() * s), T(4))
         << what << " element " << i << ": " << a << " vs " << b;
@@ -578,7 +584,7 @@ void expect_euler_matches_scalar(const std::array<T, 3>& got, bool got_locked,
         EXPECT_LE(err, 2.0 + orient::test::conversion_bound<T>()) << s << " element " << i;
         return;
     }
-    if (!detail_vectorised<T>) {
+    if (!detail_vectorised<T>()) {
         expect_same(got, scalar.angles.angles, s.name().c_str(), i);
         return;
     }
@@ -767,6 +773,36 @@ TYPED_TEST(BatchBlocksTest, MatrixElementsMoveExactlyAndStayInsideTheirMatrices)
                 }
         }
     }
+}
+
+// Built for a target without AVX2 on x86-64 (GCC, clang), the batch angle conversions run their
+// kernels compiled for AVX2 where the processor has AVX2 and FMA (runtime dispatch,
+// orient/batch/vector_target.hpp); the library's answers against the processor's own flags
+// (/proc/cpuinfo on Linux), in this program and its " (no dispatch)" build.
+TEST(BatchDispatch, AngleKernelsRunWhereTheProcessorCan) {
+    namespace bd = orient::batch::detail;
+    EXPECT_FALSE(bd::angle_kernels_run<long double>()); // never: the scalar conversions
+    if (!bd::runtime_dispatch) {
+        EXPECT_FALSE(bd::cpu_has_avx2_fma());
+    }
+#if defined(__linux__) && defined(__x86_64__)
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    bool avx2 = false, fma = false, found = false;
+    for (std::string line; !found && std::getline(cpuinfo, line);) {
+        if (line.rfind("flags", 0) != 0) continue;
+        found = true;
+        std::istringstream words(line);
+        for (std::string w; words >> w;)
+            avx2 |= w == "avx2", fma |= w == "fma";
+    }
+    if (!found) GTEST_SKIP() << "no flags line in /proc/cpuinfo";
+    if (bd::runtime_dispatch) {
+        EXPECT_EQ(bd::cpu_has_avx2_fma(), avx2 && fma);
+    }
+    for (const bool runs : {bd::angle_kernels_run<float>(), bd::angle_kernels_run<double>()})
+        EXPECT_EQ(runs, bd::angle_kernels_vectorise<float> || (bd::runtime_dispatch && avx2 && fma))
+            << "avx2 " << avx2 << ", fma " << fma << ", dispatch " << bd::runtime_dispatch;
+#endif
 }
 
 TEST(BatchArguments, MismatchedLengthsAndShortSequencesThrow) {

@@ -442,7 +442,7 @@ TYPED_TEST(EulerLanes, ToEulerIsTheThreeAtan2Form) {
 TYPED_TEST(EulerLanes, ToQuatIsTheBatchKernel) {
     using T = TypeParam;
     if constexpr (!orient::detail::sincos_lanes_preferred<T> ||
-                  !orient::batch::detail::euler_vectorised<T>)
+                  !orient::batch::detail::angle_kernels_vectorise<T>)
         GTEST_SKIP() << "to_quat takes the batch kernel's sincos where both run vectorised";
     std::mt19937_64 rng(81);
     std::uniform_real_distribution<double> uniform(-7, 7);

@@ -26,8 +26,10 @@
 //   outside sincos's range (|θ| > 2^22) or not finite, |r|², |q|² or |v|² outside the range of
 //   safe squares (orient::detail::squared_norm_is_safe: huge, tiny or non-finite input; v = 0 is
 //   the kernels'), and results or inputs with w = 0 exactly (canonical()'s tie-break).
-// - other scalar types, and every type on baseline x86-64 (SSE2: orient/batch/vector_target.hpp):
-//   the scalar conversions element by element, equal to them bit for bit.
+// - other scalar types, and float and double on baseline x86-64 processors without AVX2 (a
+//   build without -march runs the kernels compiled for AVX2 where the processor has it:
+//   orient/batch/vector_target.hpp): the scalar conversions element by element, equal to them
+//   bit for bit.
 #pragma once
 
 #include "../convert/axis_angle.hpp"
@@ -63,12 +65,6 @@ inline void convert_each(std::string_view call, std::span<const In> in, std::spa
         },
         detail::costly_elements_per_thread);
 }
-
-/// The scalar types the angle kernels (here and the Euler to_quat) vectorise: float and double,
-/// where the target's vector instructions carry them (orient/batch/vector_target.hpp; not on
-/// baseline x86-64, where the scalar conversions run element by element).
-template<class T>
-inline constexpr bool angles_vectorised = angle_kernels_vectorise<T>;
 
 /// Block size of the angle kernels: the elements are copied into component arrays of this many
 /// elements, converted, and copied out (array-of-structures input and output, and in-place
@@ -247,7 +243,7 @@ inline void angle_blocks(std::size_t begin, std::size_t end, Load load, Kernel k
         const std::size_t m = std::min(B, end - b);
         for (std::size_t e = 0; e < m; ++e)
             load(in, e, b + e);
-        const bool rejected = kernel(in, out, m);
+        const bool rejected = call_angle_kernel(kernel, in, out, m);
         for (std::size_t e = 0; e < m; ++e)
             store(out, e, b + e);
         if (rejected)
@@ -264,41 +260,43 @@ inline void angle_blocks(std::size_t begin, std::size_t end, Load load, Kernel k
 template<Scalar T>
 inline void to_quat(std::type_identity_t<std::span<const AxisAngle<T>>> aa, std::span<Quat<T>> out,
                     const parallel& policy = parallel()) {
-    if constexpr (!detail::angles_vectorised<T>) {
-        detail::convert_each<AxisAngle<T>, Quat<T>>(
-            "to_quat", aa, out, policy, [](const AxisAngle<T>& a) { return orient::to_quat(a); });
-    } else {
-        detail::check_sizes("to_quat", aa.size(), out.size());
-        const AxisAngle<T>* pa = aa.data();
-        Quat<T>* po = out.data();
-        using Block = T[detail::angle_block];
-        detail::run(
-            policy, aa.size(),
-            [=](std::size_t begin, std::size_t end) {
-                detail::angle_blocks<T, 4, 4>(
-                    begin, end,
-                    [pa](Block* c, std::size_t e, std::size_t i) {
-                        c[0][e] = pa[i].axis.x, c[1][e] = pa[i].axis.y, c[2][e] = pa[i].axis.z,
-                        c[3][e] = pa[i].angle;
-                    },
-                    [](Block* c, Block* o, std::size_t m) {
-                        int rejected = 0;
-                        ORIENT_BATCH_INDEPENDENT
-                        for (std::size_t e = 0; e < m; ++e)
-                            rejected |= int(detail::axis_angle_quat_element(
-                                c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
-                                o[3][e]));
-                        return rejected != 0;
-                    },
-                    [po](Block* o, std::size_t e, std::size_t i) {
-                        po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
-                    },
-                    [pa, po](Block* o, std::size_t e, std::size_t i) {
-                        if (detail::is_marked(o[3][e])) po[i] = orient::to_quat(pa[i]);
-                    });
-            },
-            detail::cheap_elements_per_thread);
+    if constexpr (detail::angle_kernels_compiled<T>) {
+        if (detail::angle_kernels_run<T>()) {
+            detail::check_sizes("to_quat", aa.size(), out.size());
+            const AxisAngle<T>* pa = aa.data();
+            Quat<T>* po = out.data();
+            using Block = T[detail::angle_block];
+            detail::run(
+                policy, aa.size(),
+                [=](std::size_t begin, std::size_t end) {
+                    detail::angle_blocks<T, 4, 4>(
+                        begin, end,
+                        [pa](Block* c, std::size_t e, std::size_t i) {
+                            c[0][e] = pa[i].axis.x, c[1][e] = pa[i].axis.y, c[2][e] = pa[i].axis.z,
+                            c[3][e] = pa[i].angle;
+                        },
+                        [](Block* c, Block* o, std::size_t m) {
+                            int rejected = 0;
+                            ORIENT_BATCH_INDEPENDENT
+                            for (std::size_t e = 0; e < m; ++e)
+                                rejected |= int(detail::axis_angle_quat_element(
+                                    c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
+                                    o[3][e]));
+                            return rejected != 0;
+                        },
+                        [po](Block* o, std::size_t e, std::size_t i) {
+                            po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
+                        },
+                        [pa, po](Block* o, std::size_t e, std::size_t i) {
+                            if (detail::is_marked(o[3][e])) po[i] = orient::to_quat(pa[i]);
+                        });
+                },
+                detail::cheap_elements_per_thread);
+            return;
+        }
     }
+    detail::convert_each<AxisAngle<T>, Quat<T>>(
+        "to_quat", aa, out, policy, [](const AxisAngle<T>& a) { return orient::to_quat(a); });
 }
 
 /// out[i] = to_axis_angle(q[i]): unit axis, angle in [0, π]; for float and double by the
@@ -307,41 +305,43 @@ inline void to_quat(std::type_identity_t<std::span<const AxisAngle<T>>> aa, std:
 template<Scalar T>
 inline void to_axis_angle(std::type_identity_t<std::span<const Quat<T>>> q,
                           std::span<AxisAngle<T>> out, const parallel& policy = parallel()) {
-    if constexpr (!detail::angles_vectorised<T>) {
-        detail::convert_each<Quat<T>, AxisAngle<T>>(
-            "to_axis_angle", q, out, policy,
-            [](const Quat<T>& a) { return orient::to_axis_angle(a); });
-    } else {
-        detail::check_sizes("to_axis_angle", q.size(), out.size());
-        const Quat<T>* pq = q.data();
-        AxisAngle<T>* po = out.data();
-        using Block = T[detail::angle_block];
-        detail::run(
-            policy, q.size(),
-            [=](std::size_t begin, std::size_t end) {
-                detail::angle_blocks<T, 4, 4>(
-                    begin, end,
-                    [pq](Block* c, std::size_t e, std::size_t i) {
-                        c[0][e] = pq[i].x, c[1][e] = pq[i].y, c[2][e] = pq[i].z, c[3][e] = pq[i].w;
-                    },
-                    [](Block* c, Block* o, std::size_t m) {
-                        int rejected = 0;
-                        ORIENT_BATCH_INDEPENDENT
-                        for (std::size_t e = 0; e < m; ++e)
-                            rejected |= int(detail::quat_axis_angle_element(
-                                c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
-                                o[3][e]));
-                        return rejected != 0;
-                    },
-                    [po](Block* o, std::size_t e, std::size_t i) {
-                        po[i] = AxisAngle<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}, o[3][e]};
-                    },
-                    [pq, po](Block* o, std::size_t e, std::size_t i) {
-                        if (detail::is_marked(o[3][e])) po[i] = orient::to_axis_angle(pq[i]);
-                    });
-            },
-            detail::costly_elements_per_thread);
+    if constexpr (detail::angle_kernels_compiled<T>) {
+        if (detail::angle_kernels_run<T>()) {
+            detail::check_sizes("to_axis_angle", q.size(), out.size());
+            const Quat<T>* pq = q.data();
+            AxisAngle<T>* po = out.data();
+            using Block = T[detail::angle_block];
+            detail::run(
+                policy, q.size(),
+                [=](std::size_t begin, std::size_t end) {
+                    detail::angle_blocks<T, 4, 4>(
+                        begin, end,
+                        [pq](Block* c, std::size_t e, std::size_t i) {
+                            c[0][e] = pq[i].x, c[1][e] = pq[i].y, c[2][e] = pq[i].z,
+                            c[3][e] = pq[i].w;
+                        },
+                        [](Block* c, Block* o, std::size_t m) {
+                            int rejected = 0;
+                            ORIENT_BATCH_INDEPENDENT
+                            for (std::size_t e = 0; e < m; ++e)
+                                rejected |= int(detail::quat_axis_angle_element(
+                                    c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
+                                    o[3][e]));
+                            return rejected != 0;
+                        },
+                        [po](Block* o, std::size_t e, std::size_t i) {
+                            po[i] = AxisAngle<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}, o[3][e]};
+                        },
+                        [pq, po](Block* o, std::size_t e, std::size_t i) {
+                            if (detail::is_marked(o[3][e])) po[i] = orient::to_axis_angle(pq[i]);
+                        });
+                },
+                detail::costly_elements_per_thread);
+            return;
+        }
     }
+    detail::convert_each<Quat<T>, AxisAngle<T>>(
+        "to_axis_angle", q, out, policy, [](const Quat<T>& a) { return orient::to_axis_angle(a); });
 }
 
 /// out[i] = to_quat(rv[i]) (w ≥ 0): for float and double by the vectorised kernel (within a few
@@ -349,43 +349,44 @@ inline void to_axis_angle(std::type_identity_t<std::span<const Quat<T>>> q,
 template<Scalar T>
 inline void to_quat(std::type_identity_t<std::span<const RotationVector<T>>> rv,
                     std::span<Quat<T>> out, const parallel& policy = parallel()) {
-    if constexpr (!detail::angles_vectorised<T>) {
-        detail::convert_each<RotationVector<T>, Quat<T>>(
-            "to_quat", rv, out, policy,
-            [](const RotationVector<T>& r) { return orient::to_quat(r); });
-    } else {
-        detail::check_sizes("to_quat", rv.size(), out.size());
-        const RotationVector<T>* pr = rv.data();
-        Quat<T>* po = out.data();
-        using Block = T[detail::angle_block];
-        // orient::detail::sinc's threshold, (2520 ε)^(1/6), by the same expression.
-        const T threshold = std::pow(T(2520) * epsilon<T>(), T(1) / T(6));
-        detail::run(
-            policy, rv.size(),
-            [=](std::size_t begin, std::size_t end) {
-                detail::angle_blocks<T, 3, 4>(
-                    begin, end,
-                    [pr](Block* c, std::size_t e, std::size_t i) {
-                        c[0][e] = pr[i].v.x, c[1][e] = pr[i].v.y, c[2][e] = pr[i].v.z;
-                    },
-                    [threshold](Block* c, Block* o, std::size_t m) {
-                        int rejected = 0;
-                        ORIENT_BATCH_INDEPENDENT
-                        for (std::size_t e = 0; e < m; ++e)
-                            rejected |= int(detail::rotation_vector_quat_element(
-                                c[0][e], c[1][e], c[2][e], threshold, o[0][e], o[1][e], o[2][e],
-                                o[3][e]));
-                        return rejected != 0;
-                    },
-                    [po](Block* o, std::size_t e, std::size_t i) {
-                        po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
-                    },
-                    [pr, po](Block* o, std::size_t e, std::size_t i) {
-                        if (detail::is_marked(o[3][e])) po[i] = orient::to_quat(pr[i]);
-                    });
-            },
-            detail::cheap_elements_per_thread);
+    if constexpr (detail::angle_kernels_compiled<T>) {
+        if (detail::angle_kernels_run<T>()) {
+            detail::check_sizes("to_quat", rv.size(), out.size());
+            const RotationVector<T>* pr = rv.data();
+            Quat<T>* po = out.data();
+            using Block = T[detail::angle_block];
+            // orient::detail::sinc's threshold, (2520 ε)^(1/6), by the same expression.
+            const T threshold = std::pow(T(2520) * epsilon<T>(), T(1) / T(6));
+            detail::run(
+                policy, rv.size(),
+                [=](std::size_t begin, std::size_t end) {
+                    detail::angle_blocks<T, 3, 4>(
+                        begin, end,
+                        [pr](Block* c, std::size_t e, std::size_t i) {
+                            c[0][e] = pr[i].v.x, c[1][e] = pr[i].v.y, c[2][e] = pr[i].v.z;
+                        },
+                        [threshold](Block* c, Block* o, std::size_t m) {
+                            int rejected = 0;
+                            ORIENT_BATCH_INDEPENDENT
+                            for (std::size_t e = 0; e < m; ++e)
+                                rejected |= int(detail::rotation_vector_quat_element(
+                                    c[0][e], c[1][e], c[2][e], threshold, o[0][e], o[1][e], o[2][e],
+                                    o[3][e]));
+                            return rejected != 0;
+                        },
+                        [po](Block* o, std::size_t e, std::size_t i) {
+                            po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
+                        },
+                        [pr, po](Block* o, std::size_t e, std::size_t i) {
+                            if (detail::is_marked(o[3][e])) po[i] = orient::to_quat(pr[i]);
+                        });
+                },
+                detail::cheap_elements_per_thread);
+            return;
+        }
     }
+    detail::convert_each<RotationVector<T>, Quat<T>>(
+        "to_quat", rv, out, policy, [](const RotationVector<T>& r) { return orient::to_quat(r); });
 }
 
 /// out[i] = to_rotation_vector(q[i]), |out[i]| ≤ π: for float and double by the vectorised kernel
@@ -396,40 +397,44 @@ template<Scalar T>
 inline void to_rotation_vector(std::type_identity_t<std::span<const Quat<T>>> q,
                                std::span<RotationVector<T>> out,
                                const parallel& policy = parallel()) {
-    if constexpr (!detail::angles_vectorised<T>) {
-        detail::convert_each<Quat<T>, RotationVector<T>>(
-            "to_rotation_vector", q, out, policy,
-            [](const Quat<T>& a) { return orient::to_rotation_vector(a); });
-    } else {
-        detail::check_sizes("to_rotation_vector", q.size(), out.size());
-        const Quat<T>* pq = q.data();
-        RotationVector<T>* po = out.data();
-        using Block = T[detail::angle_block];
-        detail::run(
-            policy, q.size(),
-            [=](std::size_t begin, std::size_t end) {
-                detail::angle_blocks<T, 4, 3>(
-                    begin, end,
-                    [pq](Block* c, std::size_t e, std::size_t i) {
-                        c[0][e] = pq[i].x, c[1][e] = pq[i].y, c[2][e] = pq[i].z, c[3][e] = pq[i].w;
-                    },
-                    [](Block* c, Block* o, std::size_t m) {
-                        int rejected = 0;
-                        ORIENT_BATCH_INDEPENDENT
-                        for (std::size_t e = 0; e < m; ++e)
-                            rejected |= int(detail::quat_rotation_vector_element<T, double>(
-                                c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e]));
-                        return rejected != 0;
-                    },
-                    [po](Block* o, std::size_t e, std::size_t i) {
-                        po[i] = RotationVector<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}};
-                    },
-                    [pq, po](Block* o, std::size_t e, std::size_t i) {
-                        if (detail::is_marked(o[0][e])) po[i] = orient::to_rotation_vector(pq[i]);
-                    });
-            },
-            detail::costly_elements_per_thread);
+    if constexpr (detail::angle_kernels_compiled<T>) {
+        if (detail::angle_kernels_run<T>()) {
+            detail::check_sizes("to_rotation_vector", q.size(), out.size());
+            const Quat<T>* pq = q.data();
+            RotationVector<T>* po = out.data();
+            using Block = T[detail::angle_block];
+            detail::run(
+                policy, q.size(),
+                [=](std::size_t begin, std::size_t end) {
+                    detail::angle_blocks<T, 4, 3>(
+                        begin, end,
+                        [pq](Block* c, std::size_t e, std::size_t i) {
+                            c[0][e] = pq[i].x, c[1][e] = pq[i].y, c[2][e] = pq[i].z,
+                            c[3][e] = pq[i].w;
+                        },
+                        [](Block* c, Block* o, std::size_t m) {
+                            int rejected = 0;
+                            ORIENT_BATCH_INDEPENDENT
+                            for (std::size_t e = 0; e < m; ++e)
+                                rejected |= int(detail::quat_rotation_vector_element<T, double>(
+                                    c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e]));
+                            return rejected != 0;
+                        },
+                        [po](Block* o, std::size_t e, std::size_t i) {
+                            po[i] = RotationVector<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}};
+                        },
+                        [pq, po](Block* o, std::size_t e, std::size_t i) {
+                            if (detail::is_marked(o[0][e]))
+                                po[i] = orient::to_rotation_vector(pq[i]);
+                        });
+                },
+                detail::costly_elements_per_thread);
+            return;
+        }
     }
+    detail::convert_each<Quat<T>, RotationVector<T>>(
+        "to_rotation_vector", q, out, policy,
+        [](const Quat<T>& a) { return orient::to_rotation_vector(a); });
 }
 
 } // namespace orient::batch

@@ -29,9 +29,10 @@
 //   measures it). Angles whose half lies outside sincos's range (|angle| > 2^22) or is not
 //   finite, and results with w = 0 exactly (the tie-break of canonical()), are recomputed by the
 //   scalar to_quat after the vector loop.
-// - to_euler and to_quat, other scalar types, and every type on baseline x86-64 (SSE2:
-//   orient/batch/vector_target.hpp): the scalar functions element by element, equal to them bit
-//   for bit.
+// - to_euler and to_quat, other scalar types, and float and double on baseline x86-64
+//   processors without AVX2 (a build without -march runs the kernels compiled for AVX2 where the
+//   processor has it: orient/batch/vector_target.hpp): the scalar functions element by element,
+//   equal to them bit for bit.
 // Three-axis sequences only (invalid_input for one- and two-axis ones: use the scalar to_euler,
 // whose result is a projection). Every array of a call has the same length (invalid_input
 // otherwise).
@@ -295,9 +296,21 @@ inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std
 /// arrays of this many elements (in the layout's roles), converted, and copied out.
 inline constexpr std::size_t euler_block = 256;
 
-/// The scalar types the to_euler kernel vectorises: as angles_vectorised (axis_angle.hpp).
+/// The scalar types for which the to_euler kernel is compiled: as angle_kernels_compiled
+/// (orient/batch/vector_target.hpp); it runs where angle_kernels_run.
 template<class T>
-inline constexpr bool euler_vectorised = angles_vectorised<T>;
+inline constexpr bool euler_compiled = angle_kernels_compiled<T>;
+
+/// euler_kernel with the layout and lock threshold bound, for call_angle_kernel.
+template<class T>
+struct EulerKernel {
+    const orient::detail::EulerLayout& L;
+    T k;
+    void operator()(const T* qi, const T* qj, const T* qk, const T* qw, std::size_t n, T* o0, T* o1,
+                    T* o2, bool* locked) const {
+        euler_kernel<T>(qi, qj, qk, qw, n, L, k, o0, o1, o2, locked);
+    }
+};
 
 /// A three-axis sequence decoded for to_quat, as orient::detail::axis_rotation_product and
 /// three_axis_quat compose it: the factors u0 ⊗ u1 ⊗ u2 about axes b0, b1, b2 with angles the
@@ -407,27 +420,29 @@ inline void to_euler(std::type_identity_t<std::span<const Quat<T>>> q, const Eul
     detail::run(
         policy, q.size(),
         [=, &L](std::size_t begin, std::size_t end) {
-            if constexpr (detail::euler_vectorised<T>) {
-                constexpr std::size_t B = detail::euler_block;
-                alignas(64) T c[4][B], o[3][B];
-                for (std::size_t b = begin; b < end; b += B) {
-                    const std::size_t m = std::min(B, end - b);
-                    for (std::size_t e = 0; e < m; ++e) {
-                        const Quat<T>& qe = pq[b + e];
-                        const T v[3] = {qe.x, qe.y, qe.z};
-                        c[0][e] = v[L.i], c[1][e] = v[L.j], c[2][e] = v[L.k], c[3][e] = qe.w;
+            if constexpr (detail::euler_compiled<T>) {
+                if (detail::angle_kernels_run<T>()) {
+                    constexpr std::size_t B = detail::euler_block;
+                    alignas(64) T c[4][B], o[3][B];
+                    for (std::size_t b = begin; b < end; b += B) {
+                        const std::size_t m = std::min(B, end - b);
+                        for (std::size_t e = 0; e < m; ++e) {
+                            const Quat<T>& qe = pq[b + e];
+                            const T v[3] = {qe.x, qe.y, qe.z};
+                            c[0][e] = v[L.i], c[1][e] = v[L.j], c[2][e] = v[L.k], c[3][e] = qe.w;
+                        }
+                        detail::call_angle_kernel(detail::EulerKernel<T>{L, k}, c[0], c[1], c[2],
+                                                  c[3], m, o[0], o[1], o[2], pl ? pl + b : nullptr);
+                        for (std::size_t e = 0; e < m; ++e)
+                            po[b + e] = {o[0][e], o[1][e], o[2][e]};
                     }
-                    detail::euler_kernel<T>(c[0], c[1], c[2], c[3], m, L, k, o[0], o[1], o[2],
-                                            pl ? pl + b : nullptr);
-                    for (std::size_t e = 0; e < m; ++e)
-                        po[b + e] = {o[0][e], o[1][e], o[2][e]};
+                    return;
                 }
-            } else {
-                for (std::size_t i = begin; i < end; ++i) {
-                    bool lk;
-                    po[i] = detail::euler_of(pq[i], L, k, lk);
-                    if (pl) pl[i] = lk;
-                }
+            }
+            for (std::size_t i = begin; i < end; ++i) {
+                bool lk;
+                po[i] = detail::euler_of(pq[i], L, k, lk);
+                if (pl) pl[i] = lk;
             }
         },
         detail::costly_elements_per_thread);
@@ -450,19 +465,21 @@ inline void to_euler(std::type_identity_t<QuatSoA<const T>> q, const EulerSequen
     detail::run(
         policy, q.size(),
         [=, &L](std::size_t begin, std::size_t end) {
-            if constexpr (detail::euler_vectorised<T>) {
-                const T* v[3] = {qx + begin, qy + begin, qz + begin};
-                detail::euler_kernel<T>(v[L.i], v[L.j], v[L.k], qw + begin, end - begin, L, k,
-                                        o0 + begin, o1 + begin, o2 + begin,
-                                        pl ? pl + begin : nullptr);
-            } else {
-                for (std::size_t i = begin; i < end; ++i) {
-                    bool lk;
-                    const std::array<T, 3> a =
-                        detail::euler_of(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]), L, k, lk);
-                    o0[i] = a[0], o1[i] = a[1], o2[i] = a[2];
-                    if (pl) pl[i] = lk;
+            if constexpr (detail::euler_compiled<T>) {
+                if (detail::angle_kernels_run<T>()) {
+                    const T* v[3] = {qx + begin, qy + begin, qz + begin};
+                    detail::call_angle_kernel(detail::EulerKernel<T>{L, k}, v[L.i], v[L.j], v[L.k],
+                                              qw + begin, end - begin, o0 + begin, o1 + begin,
+                                              o2 + begin, pl ? pl + begin : nullptr);
+                    return;
                 }
+            }
+            for (std::size_t i = begin; i < end; ++i) {
+                bool lk;
+                const std::array<T, 3> a =
+                    detail::euler_of(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]), L, k, lk);
+                o0[i] = a[0], o1[i] = a[1], o2[i] = a[2];
+                if (pl) pl[i] = lk;
             }
         },
         detail::costly_elements_per_thread);
@@ -482,40 +499,42 @@ inline void to_quat(std::type_identity_t<std::span<const std::array<T, 3>>> angl
     const bool intrinsic = s.is_intrinsic();
     const std::array<T, 3>* pa = angles.data();
     Quat<T>* po = out.data();
-    if constexpr (detail::angles_vectorised<T>) {
-        const detail::EulerQuatLayout L(s);
-        using Block = T[detail::angle_block];
-        detail::run(
-            policy, angles.size(),
-            [=](std::size_t begin, std::size_t end) {
-                detail::angle_blocks<T, 3, 4>(
-                    begin, end,
-                    [pa](Block* c, std::size_t e, std::size_t i) {
-                        c[0][e] = pa[i][0], c[1][e] = pa[i][1], c[2][e] = pa[i][2];
-                    },
-                    [L](Block* c, Block* o, std::size_t m) {
-                        return detail::euler_quat_kernel<T>(L, c[0], c[1], c[2], m, o[0], o[1],
-                                                            o[2], o[3]);
-                    },
-                    [po](Block* o, std::size_t e, std::size_t i) {
-                        po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
-                    },
-                    [=](Block* o, std::size_t e, std::size_t i) {
-                        if (detail::is_marked(o[3][e]))
-                            po[i] = detail::quat_of(pa[i][0], pa[i][1], pa[i][2], a0, a1, a2,
-                                                    intrinsic);
-                    });
-            },
-            detail::costly_elements_per_thread);
-    } else {
-        detail::run(
-            policy, angles.size(),
-            [=](std::size_t begin, std::size_t end) {
-                for (std::size_t i = begin; i < end; ++i)
-                    po[i] = detail::quat_of(pa[i][0], pa[i][1], pa[i][2], a0, a1, a2, intrinsic);
-            },
-            detail::costly_elements_per_thread);
+    if constexpr (detail::angle_kernels_compiled<T>) {
+        if (detail::angle_kernels_run<T>()) {
+            const detail::EulerQuatLayout L(s);
+            using Block = T[detail::angle_block];
+            detail::run(
+                policy, angles.size(),
+                [=](std::size_t begin, std::size_t end) {
+                    detail::angle_blocks<T, 3, 4>(
+                        begin, end,
+                        [pa](Block* c, std::size_t e, std::size_t i) {
+                            c[0][e] = pa[i][0], c[1][e] = pa[i][1], c[2][e] = pa[i][2];
+                        },
+                        [L](Block* c, Block* o, std::size_t m) {
+                            return detail::euler_quat_kernel<T>(L, c[0], c[1], c[2], m, o[0], o[1],
+                                                                o[2], o[3]);
+                        },
+                        [po](Block* o, std::size_t e, std::size_t i) {
+                            po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
+                        },
+                        [=](Block* o, std::size_t e, std::size_t i) {
+                            if (detail::is_marked(o[3][e]))
+                                po[i] = detail::quat_of(pa[i][0], pa[i][1], pa[i][2], a0, a1, a2,
+                                                        intrinsic);
+                        });
+                },
+                detail::costly_elements_per_thread);
+            return;
+        }
     }
+    detail::run(
+        policy, angles.size(),
+        [=](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+                po[i] = detail::quat_of(pa[i][0], pa[i][1], pa[i][2], a0, a1, a2, intrinsic);
+        },
+        detail::costly_elements_per_thread);
 }
 
 /// The same, structure of arrays. `out` may be the very arrays of `angles` (in place: first,
@@ -529,43 +548,49 @@ inline void to_quat(std::type_identity_t<EulerAnglesSoA<const T>> angles, const 
     const bool intrinsic = s.is_intrinsic();
     const T *e0 = angles.first.data(), *e1 = angles.second.data(), *e2 = angles.third.data();
     T *ox = out.x.data(), *oy = out.y.data(), *oz = out.z.data(), *ow = out.w.data();
-    if constexpr (detail::angles_vectorised<T>) {
-        const detail::EulerQuatLayout L(s);
-        detail::run(
-            policy, angles.size(),
-            [=](std::size_t begin, std::size_t end) {
-                // The angles of each block are copied first (the output may be the input), and
-                // the kernel writes straight into the output.
-                constexpr std::size_t B = detail::angle_block;
-                alignas(64) T c[3][B];
-                for (std::size_t b = begin; b < end; b += B) {
-                    const std::size_t m = std::min(B, end - b);
-                    std::copy(e0 + b, e0 + b + m, c[0]);
-                    std::copy(e1 + b, e1 + b + m, c[1]);
-                    std::copy(e2 + b, e2 + b + m, c[2]);
-                    if (!detail::euler_quat_kernel<T>(L, c[0], c[1], c[2], m, ox + b, oy + b,
-                                                      oz + b, ow + b))
-                        continue;
-                    for (std::size_t e = 0; e < m; ++e)
-                        if (detail::is_marked(ow[b + e])) {
-                            const Quat<T> q =
-                                detail::quat_of(c[0][e], c[1][e], c[2][e], a0, a1, a2, intrinsic);
-                            ox[b + e] = q.x, oy[b + e] = q.y, oz[b + e] = q.z, ow[b + e] = q.w;
-                        }
-                }
-            },
-            detail::costly_elements_per_thread);
-    } else {
-        detail::run(
-            policy, angles.size(),
-            [=](std::size_t begin, std::size_t end) {
-                for (std::size_t i = begin; i < end; ++i) {
-                    const Quat<T> q = detail::quat_of(e0[i], e1[i], e2[i], a0, a1, a2, intrinsic);
-                    ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-                }
-            },
-            detail::costly_elements_per_thread);
+    if constexpr (detail::angle_kernels_compiled<T>) {
+        if (detail::angle_kernels_run<T>()) {
+            const detail::EulerQuatLayout L(s);
+            detail::run(
+                policy, angles.size(),
+                [=](std::size_t begin, std::size_t end) {
+                    // The angles of each block are copied first (the output may be the input),
+                    // and the kernel writes straight into the output.
+                    constexpr std::size_t B = detail::angle_block;
+                    alignas(64) T c[3][B];
+                    for (std::size_t b = begin; b < end; b += B) {
+                        const std::size_t m = std::min(B, end - b);
+                        std::copy(e0 + b, e0 + b + m, c[0]);
+                        std::copy(e1 + b, e1 + b + m, c[1]);
+                        std::copy(e2 + b, e2 + b + m, c[2]);
+                        const bool rejected = detail::call_angle_kernel(
+                            [&L](const T* t0, const T* t1, const T* t2, std::size_t n, T* x, T* y,
+                                 T* z, T* w) {
+                                return detail::euler_quat_kernel<T>(L, t0, t1, t2, n, x, y, z, w);
+                            },
+                            c[0], c[1], c[2], m, ox + b, oy + b, oz + b, ow + b);
+                        if (!rejected) continue;
+                        for (std::size_t e = 0; e < m; ++e)
+                            if (detail::is_marked(ow[b + e])) {
+                                const Quat<T> q = detail::quat_of(c[0][e], c[1][e], c[2][e], a0, a1,
+                                                                  a2, intrinsic);
+                                ox[b + e] = q.x, oy[b + e] = q.y, oz[b + e] = q.z, ow[b + e] = q.w;
+                            }
+                    }
+                },
+                detail::costly_elements_per_thread);
+            return;
+        }
     }
+    detail::run(
+        policy, angles.size(),
+        [=](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                const Quat<T> q = detail::quat_of(e0[i], e1[i], e2[i], a0, a1, a2, intrinsic);
+                ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+            }
+        },
+        detail::costly_elements_per_thread);
 }
 
 } // namespace orient::batch

@@ -62,14 +62,15 @@ ORIENT_BATCH_ALWAYS_INLINE T clear_low_bits(T x, int bits) {
 
 /// c ? a : b for the atan2 below, in the form that suits its caller: in a loop the compiler is to
 /// vectorise (Vector = true), batch::detail::select (bit masks; GCC vectorises them with SSE4.1
-/// and up, but on baseline x86-64 a double comparison's 64-bit mask keeps it from vectorising, and
-/// there the plain conditional is used: orient/batch/vector_target.hpp); in scalar code
-/// (Vector = false) the plain conditional, which the compiler turns into the cheapest scalar code
-/// (bit masks through integer registers cost about twice as much there). The same value either
-/// way.
+/// and up, and in the kernels compiled for AVX2 by runtime dispatch, which are the only ones that
+/// run on baseline x86-64: orient/batch/vector_target.hpp; without dispatch there, the plain
+/// conditional, as nothing vectorises it); in scalar code (Vector = false) the plain conditional,
+/// which the compiler turns into the cheapest scalar code (bit masks through integer registers
+/// cost about twice as much there). The same value either way.
 template<bool Vector, class T>
 ORIENT_BATCH_ALWAYS_INLINE T atan2_pick(bool c, T a, T b) {
-    if constexpr (Vector && batch::detail::target_vectorises_angle_kernels)
+    if constexpr (Vector && (batch::detail::target_vectorises_angle_kernels ||
+                             batch::detail::runtime_dispatch))
         return batch::detail::select(c, a, b);
     else
         return c ? a : b;

@@ -776,32 +776,32 @@ TYPED_TEST(BatchBlocksTest, MatrixElementsMoveExactlyAndStayInsideTheirMatrices)
 }
 
 // Built for a target without AVX2 on x86-64 (GCC, clang), the batch angle conversions run their
-// kernels compiled for AVX2 where the processor has AVX2 and FMA (runtime dispatch,
+// kernels compiled for AVX2 where the processor has AVX2 (runtime dispatch,
 // orient/batch/vector_target.hpp); the library's answers against the processor's own flags
 // (/proc/cpuinfo on Linux), in this program and its " (no dispatch)" build.
 TEST(BatchDispatch, AngleKernelsRunWhereTheProcessorCan) {
     namespace bd = orient::batch::detail;
     EXPECT_FALSE(bd::angle_kernels_run<long double>()); // never: the scalar conversions
     if (!bd::runtime_dispatch) {
-        EXPECT_FALSE(bd::cpu_has_avx2_fma());
+        EXPECT_FALSE(bd::cpu_has_avx2());
     }
 #if defined(__linux__) && defined(__x86_64__)
     std::ifstream cpuinfo("/proc/cpuinfo");
-    bool avx2 = false, fma = false, found = false;
+    bool avx2 = false, found = false;
     for (std::string line; !found && std::getline(cpuinfo, line);) {
         if (line.rfind("flags", 0) != 0) continue;
         found = true;
         std::istringstream words(line);
         for (std::string w; words >> w;)
-            avx2 |= w == "avx2", fma |= w == "fma";
+            avx2 |= w == "avx2";
     }
     if (!found) GTEST_SKIP() << "no flags line in /proc/cpuinfo";
     if (bd::runtime_dispatch) {
-        EXPECT_EQ(bd::cpu_has_avx2_fma(), avx2 && fma);
+        EXPECT_EQ(bd::cpu_has_avx2(), avx2);
     }
     for (const bool runs : {bd::angle_kernels_run<float>(), bd::angle_kernels_run<double>()})
-        EXPECT_EQ(runs, bd::angle_kernels_vectorise<float> || (bd::runtime_dispatch && avx2 && fma))
-            << "avx2 " << avx2 << ", fma " << fma << ", dispatch " << bd::runtime_dispatch;
+        EXPECT_EQ(runs, bd::angle_kernels_vectorise<float> || (bd::runtime_dispatch && avx2))
+            << "avx2 " << avx2 << ", dispatch " << bd::runtime_dispatch;
 #endif
 }
 

@@ -243,7 +243,7 @@ inline void angle_blocks(std::size_t begin, std::size_t end, Load load, Kernel k
         const std::size_t m = std::min(B, end - b);
         for (std::size_t e = 0; e < m; ++e)
             load(in, e, b + e);
-        const bool rejected = call_angle_kernel(kernel, in, out, m);
+        const bool rejected = call_kernel<T>(kernel, in, out, m);
         for (std::size_t e = 0; e < m; ++e)
             store(out, e, b + e);
         if (rejected)

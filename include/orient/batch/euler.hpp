@@ -301,7 +301,7 @@ inline constexpr std::size_t euler_block = 256;
 template<class T>
 inline constexpr bool euler_compiled = angle_kernels_compiled<T>;
 
-/// euler_kernel with the layout and lock threshold bound, for call_angle_kernel.
+/// euler_kernel with the layout and lock threshold bound, for call_kernel.
 template<class T>
 struct EulerKernel {
     const orient::detail::EulerLayout& L;
@@ -431,8 +431,8 @@ inline void to_euler(std::type_identity_t<std::span<const Quat<T>>> q, const Eul
                             const T v[3] = {qe.x, qe.y, qe.z};
                             c[0][e] = v[L.i], c[1][e] = v[L.j], c[2][e] = v[L.k], c[3][e] = qe.w;
                         }
-                        detail::call_angle_kernel(detail::EulerKernel<T>{L, k}, c[0], c[1], c[2],
-                                                  c[3], m, o[0], o[1], o[2], pl ? pl + b : nullptr);
+                        detail::call_kernel<T>(detail::EulerKernel<T>{L, k}, c[0], c[1], c[2], c[3],
+                                               m, o[0], o[1], o[2], pl ? pl + b : nullptr);
                         for (std::size_t e = 0; e < m; ++e)
                             po[b + e] = {o[0][e], o[1][e], o[2][e]};
                     }
@@ -468,9 +468,9 @@ inline void to_euler(std::type_identity_t<QuatSoA<const T>> q, const EulerSequen
             if constexpr (detail::euler_compiled<T>) {
                 if (detail::angle_kernels_run<T>()) {
                     const T* v[3] = {qx + begin, qy + begin, qz + begin};
-                    detail::call_angle_kernel(detail::EulerKernel<T>{L, k}, v[L.i], v[L.j], v[L.k],
-                                              qw + begin, end - begin, o0 + begin, o1 + begin,
-                                              o2 + begin, pl ? pl + begin : nullptr);
+                    detail::call_kernel<T>(detail::EulerKernel<T>{L, k}, v[L.i], v[L.j], v[L.k],
+                                           qw + begin, end - begin, o0 + begin, o1 + begin,
+                                           o2 + begin, pl ? pl + begin : nullptr);
                     return;
                 }
             }
@@ -563,7 +563,7 @@ inline void to_quat(std::type_identity_t<EulerAnglesSoA<const T>> angles, const 
                         std::copy(e0 + b, e0 + b + m, c[0]);
                         std::copy(e1 + b, e1 + b + m, c[1]);
                         std::copy(e2 + b, e2 + b + m, c[2]);
-                        const bool rejected = detail::call_angle_kernel(
+                        const bool rejected = detail::call_kernel<T>(
                             [&L](const T* t0, const T* t1, const T* t2, std::size_t n, T* x, T* y,
                                  T* z, T* w) {
                                 return detail::euler_quat_kernel<T>(L, t0, t1, t2, n, x, y, z, w);

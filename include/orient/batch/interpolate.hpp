@@ -151,6 +151,13 @@ inline constexpr bool interpolate_in_blocks = true;
 template<template<class> class Element, class T>
 inline constexpr bool soa_streams_by_default = true;
 
+/// Whether the kernel of an element type runs in its AVX2 form where the build lacks AVX2 and
+/// the processor has it (orient/batch/dispatch.hpp): all but the accurate slerp in double, the
+/// scalar slerp per element, which measured slower so (N = 65,536, array of structures: 40 → 52
+/// ns per element; float 18 → 16).
+template<template<class> class Element, class T>
+inline constexpr bool dispatches = interpolate_in_blocks<Element> || !std::is_same_v<T, double>;
+
 template<Scalar T, template<class> class Element>
 inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
                             std::span<const Quat<T>> b, std::span<Quat<T>> out,
@@ -165,7 +172,7 @@ inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
     const Element<T> element(t.values ? T(0) : t.constant); // once per call
     run_writing(
         policy, a.size(), elements_per_thread<Element>, stream,
-        [=](std::size_t first, std::size_t n, Quat<T>* o) {
+        dispatched_if<dispatches<Element, T>>([=](std::size_t first, std::size_t n, Quat<T>* o) {
             const Quat<T>* fa = pa + first;
             const Quat<T>* fb = pb + first;
             const T* ft = t.values ? t.values + first : nullptr;
@@ -190,7 +197,7 @@ inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
                 for (std::size_t i = 0; i < n; ++i)
                     o[i] = element(fa[i], fb[i]);
             }
-        },
+        }),
         po);
 }
 
@@ -207,19 +214,20 @@ inline void interpolate_soa(std::string_view call, const QuatSoA<const T>& a,
     const bool stream = streams_output(policy, 4 * out.x.size_bytes(), writes_in_place(ox, ax, bx),
                                        soa_streams_by_default<Element, T>);
     const Element<T> element(t.values ? T(0) : t.constant); // once per call
-    run_writing(
-        policy, a.size(), elements_per_thread<Element>, stream,
-        [=](std::size_t i, std::size_t n, T* rx, T* ry, T* rz, T* rw) {
-            const T* pt = t.values ? t.values + i : nullptr;
-            if constexpr (interpolate_in_blocks<Element> || !flatten_each<T>)
-                interpolate_components<T, Element>(ax + i, ay + i, az + i, aw + i, bx + i, by + i,
-                                                   bz + i, bw + i, pt, element, n, rx, ry, rz, rw);
-            else
-                interpolate_components_each<T, Element>(ax + i, ay + i, az + i, aw + i, bx + i,
-                                                        by + i, bz + i, bw + i, pt, element, n, rx,
-                                                        ry, rz, rw);
-        },
-        ox, oy, oz, ow);
+    run_writing(policy, a.size(), elements_per_thread<Element>, stream,
+                dispatched_if<dispatches<Element, T>>(
+                    [=](std::size_t i, std::size_t n, T* rx, T* ry, T* rz, T* rw) {
+                        const T* pt = t.values ? t.values + i : nullptr;
+                        if constexpr (interpolate_in_blocks<Element> || !flatten_each<T>)
+                            interpolate_components<T, Element>(ax + i, ay + i, az + i, aw + i,
+                                                               bx + i, by + i, bz + i, bw + i, pt,
+                                                               element, n, rx, ry, rz, rw);
+                        else
+                            interpolate_components_each<T, Element>(ax + i, ay + i, az + i, aw + i,
+                                                                    bx + i, by + i, bz + i, bw + i,
+                                                                    pt, element, n, rx, ry, rz, rw);
+                    }),
+                ox, oy, oz, ow);
 }
 
 template<Scalar T>

@@ -24,6 +24,7 @@
 #pragma once
 
 #include "always_inline.hpp"
+#include "dispatch.hpp"
 #include "loop.hpp"
 
 #include <algorithm>
@@ -178,7 +179,8 @@ template<class Kernel, class... Out>
         const std::size_t count = end - first < block ? end - first : block;
         std::apply(
             [&](auto&... b) {
-                kernel(first, count, b.data()...);
+                call_kernel<scalar_of<std::tuple_element_t<0, std::tuple<Out...>>>>(
+                    kernel, first, count, b.data()...);
                 (copy_streaming(out + first, b.data(), count * sizeof(Out)), ...);
             },
             buffers);
@@ -192,7 +194,8 @@ template<class Kernel, class... Out>
 /// dst...) computes elements [first, first + count) and writes element first + e of output k at
 /// dst_k[e]. With `streaming` (streams_output), dst are stack buffers of at most streaming_block
 /// elements, copied out by copy_streaming (run_streamed_chunk); otherwise they are out + first and
-/// a chunk is one call.
+/// a chunk is one call. Each call goes through call_kernel (orient/batch/dispatch.hpp: compiled
+/// for AVX2 where the build lacks it and the processor has it).
 template<class Kernel, class... Out>
 inline void run_writing(const parallel& policy, std::size_t n, std::size_t automatic_per_thread,
                         bool streaming, const Kernel& kernel, Out*... out) {
@@ -206,7 +209,8 @@ inline void run_writing(const parallel& policy, std::size_t n, std::size_t autom
                     return;
                 }
             }
-            kernel(begin, end - begin, (out + begin)...);
+            call_kernel<scalar_of<std::tuple_element_t<0, std::tuple<Out...>>>>(
+                kernel, begin, end - begin, (out + begin)...);
         },
         automatic_per_thread);
 }

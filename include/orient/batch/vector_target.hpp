@@ -10,17 +10,12 @@
 // With SSE4.1 (-march=x86-64-v2) and up, and on other architectures, the kernels run (measured:
 // 2–5× the scalar loop from x86-64-v2 on, 4–13× with -march=native on an AVX-512 machine).
 //
-// Runtime dispatch (x86-64 built without AVX2, by GCC or clang; off with
-// -DORIENT_BATCH_NO_RUNTIME_DISPATCH): each angle kernel is also compiled for AVX2 and FMA, as one
-// function with everything it calls inlined (call_with_avx2: the attributes target("avx2,fma")
-// and flatten), and runs so when the processor has both (cpu_has_avx2_fma, asked once). So a
-// default build (what a Debian package or a program built without -march gets) runs the
-// vectorised kernels on the processors that can, and on baseline x86-64 processors the scalar
-// conversions element by element (bit for bit theirs), as before. Values: the kernels' own,
-// within their bounds of the scalar results (the tests check both ways); with FMA the compiler
-// may contract multiply-adds where the build allows it (see README, "Floating-point
-// contraction"), as in a -march build.
+// Built for x86-64 without AVX2, the kernels also run compiled for AVX2 where the processor has
+// it (orient/batch/dispatch.hpp); the scalar conversions element by element remain the path of
+// baseline x86-64 processors without AVX2.
 #pragma once
+
+#include "dispatch.hpp"
 
 #include <type_traits>
 
@@ -42,31 +37,6 @@ template<class T>
 inline constexpr bool angle_kernels_vectorise =
     (std::is_same_v<T, float> || std::is_same_v<T, double>)&&target_vectorises_angle_kernels;
 
-#if !defined(ORIENT_BATCH_NO_RUNTIME_DISPATCH) && (defined(__GNUC__) || defined(__clang__)) &&     \
-    defined(__x86_64__) && !defined(__AVX2__)
-#define ORIENT_BATCH_RUNTIME_DISPATCH 1
-#else
-#define ORIENT_BATCH_RUNTIME_DISPATCH 0
-#endif
-
-/// Whether the angle kernels are also compiled for AVX2 and chosen at run time (file comment).
-inline constexpr bool runtime_dispatch = ORIENT_BATCH_RUNTIME_DISPATCH != 0;
-
-/// Whether this processor runs AVX2 and FMA instructions (the C runtime's answer, which includes
-/// the operating system's support for the AVX registers); asked once per program. false where
-/// there is no runtime dispatch.
-inline bool cpu_has_avx2_fma() {
-#if ORIENT_BATCH_RUNTIME_DISPATCH
-    static const bool has = [] {
-        __builtin_cpu_init();
-        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    }();
-    return has;
-#else
-    return false;
-#endif
-}
-
 /// The scalar types for which the batch angle conversions' kernels are compiled: those of
 /// angle_kernels_vectorise, and float and double where there is runtime dispatch.
 template<class T>
@@ -75,37 +45,16 @@ inline constexpr bool angle_kernels_compiled =
                                                               runtime_dispatch);
 
 /// Whether the batch angle conversions run their kernels for T in this program: where they
-/// vectorise on the compilation target, or by runtime dispatch on a processor with AVX2 and FMA
+/// vectorise on the compilation target, or by runtime dispatch on a processor with AVX2
 /// (otherwise they call the scalar conversions element by element).
 template<class T>
 inline bool angle_kernels_run() {
     if constexpr (angle_kernels_vectorise<T>)
         return true;
     else if constexpr (angle_kernels_compiled<T>)
-        return cpu_has_avx2_fma();
+        return cpu_has_avx2();
     else
         return false;
-}
-
-#if ORIENT_BATCH_RUNTIME_DISPATCH
-/// kernel(args...) compiled for AVX2 and FMA: the kernel's body and all it calls inlined here
-/// (flatten), so that the compiler vectorises its loop with 256-bit vectors. Call only where
-/// cpu_has_avx2_fma().
-template<class Kernel, class... Args>
-[[gnu::target("avx2,fma"), gnu::flatten]] inline auto call_with_avx2(const Kernel& kernel,
-                                                                     Args... args) {
-    return kernel(args...);
-}
-#endif
-
-/// kernel(args...), an angle kernel's loop over a block (args: pointers and counts): compiled for
-/// AVX2 and FMA where there is runtime dispatch and the processor has them, else as compiled.
-template<class Kernel, class... Args>
-inline auto call_angle_kernel(const Kernel& kernel, Args... args) {
-#if ORIENT_BATCH_RUNTIME_DISPATCH
-    if (cpu_has_avx2_fma()) return call_with_avx2(kernel, args...);
-#endif
-    return kernel(args...);
 }
 
 } // namespace orient::batch::detail

@@ -15,9 +15,11 @@
 // Values: the same operations in the same order, and no FMA in the AVX2 form (the compiler
 // cannot fuse there even where the build allows contraction; GCC 12 fused the quaternion
 // product's multiply-adds in a target("avx2,fma") form although -ffp-contract=off was given),
-// so the same bits as the kernels compiled for the build's target: the SSE2 ones, and on
-// baseline x86-64 for the batch angle conversions, whose kernels only run in this form there,
-// the SSE4.1 kernels' (orient/batch/vector_target.hpp).
+// so the kernels that run in SSE2 builds give the same bits either way (tests/batch_test.cpp
+// checks them bit for bit against the scalar functions where they evaluate the same formula).
+// The batch angle conversions' kernels run only in this form on baseline x86-64 (elsewhere the
+// scalar conversions: orient/batch/vector_target.hpp); the tests check them against the scalar
+// conversions within their bounds, with and without the dispatch.
 #pragma once
 
 #include "always_inline.hpp"

@@ -17,13 +17,20 @@ target_compile_definitions(accuracy PRIVATE GLM_ENABLE_EXPERIMENTAL GLM_FORCE_SI
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 option(ORIENT_BENCH_NATIVE "Compile the speed benchmark with -march=native (AVX2 and up)" OFF)
+# Another target than the build machine's, e.g. x86-64-v3 (AVX2 and FMA, no AVX-512): what
+# scripts/bench.sh builds beside the native benchmark on an AVX-512 machine, so that the batch
+# kernels' compute-limit goals, stated for AVX2, are measured on AVX2 code. Overrides
+# ORIENT_BENCH_NATIVE.
+set(ORIENT_BENCH_MARCH "" CACHE STRING "-march= value for the speed benchmark (empty: see ORIENT_BENCH_NATIVE)")
 add_executable(speed speed.cpp speed_quaternion_float.cpp speed_quaternion_double.cpp
     speed_representation_float.cpp speed_representation_double.cpp speed_track_and_stream.cpp
     speed_path.cpp)
 target_link_libraries(speed PRIVATE orient::orient orient_project_flags Eigen3::Eigen glm::glm
     benchmark::benchmark Threads::Threads)
 target_compile_definitions(speed PRIVATE GLM_ENABLE_EXPERIMENTAL GLM_FORCE_SILENT_WARNINGS)
-if(ORIENT_BENCH_NATIVE)
+if(ORIENT_BENCH_MARCH)
+    target_compile_options(speed PRIVATE -march=${ORIENT_BENCH_MARCH})
+elseif(ORIENT_BENCH_NATIVE)
     target_compile_options(speed PRIVATE -march=native)
     # On AVX-512 targets GCC 12 reports -Wmaybe-uninitialized inside its own avx512fintrin.h
     # (_mm512_undefined_ps in _mm512_max_ps) for Eigen's stableNorm, which Eigen's AngleAxis

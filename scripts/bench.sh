@@ -4,7 +4,9 @@
 # glm, the batch kernels' cycles per element, and at 4,000,000 elements their fraction of the
 # measured STREAM bandwidth. Configures a Release build with -DORIENT_BUILD_BENCH=ON into
 # build-bench-speed (with -march=native: ORIENT_BENCH_NATIVE=ON, unless NATIVE=0 is set), builds
-# `speed`, runs it with JSON output (kept in build-bench-speed/speed.json) and prints the table.
+# `speed`, runs it with JSON output (kept in build-bench-speed/speed.json) and prints the table;
+# on an AVX-512 machine also an x86-64-v3 (AVX2) build of the float batch kernels' compute-limit
+# benchmarks (build-bench-speed-avx2, see below).
 # Run it on an idle machine: every other process shows up in the numbers.
 # Installs the Debian packages it needs when they are missing (as root).
 # Usage: scripts/bench.sh [Google Benchmark options], default
@@ -25,4 +27,23 @@ args=("$@")
 ((${#args[@]})) || args=(--benchmark_repetitions=5 --benchmark_min_time=0.2)
 json="$build/speed.json"
 "$build/bench/speed" "${args[@]}" --benchmark_out="$json" --benchmark_out_format=json >/dev/null
-python3 "$root/scripts/bench_table.py" "$json"
+# On a processor with AVX-512, -march=native vectorises with 512-bit registers, but the batch
+# kernels' compute-limit goals are stated for AVX2: so there the float batch kernels at N = 64 and
+# 256 (and the clock) are also timed in a build for x86-64-v3 (AVX2 and FMA, 256-bit vectors:
+# what an AVX2 machine's -march=native gives), whose cycles per element the table prints beside
+# the native ones and judges those goals on. Same options, without a --benchmark_filter.
+avx2_json=()
+if [[ $native == 1 && $(uname -m) == x86_64 ]] && grep -qw avx512f /proc/cpuinfo; then
+    avx2="$root/build-bench-speed-avx2"
+    cmake -S "$root" -B "$avx2" -G Ninja -DCMAKE_BUILD_TYPE=Release -DORIENT_BUILD_BENCH=ON \
+        -DORIENT_BENCH_MARCH=x86-64-v3 -DORIENT_BUILD_TESTS=OFF -DORIENT_BUILD_EXAMPLES=OFF \
+        >/dev/null
+    cmake --build "$avx2" --target speed -j 2 >/dev/null
+    rest=()
+    for a in "${args[@]}"; do [[ $a == --benchmark_filter=* ]] || rest+=("$a"); done
+    avx2_json=("$avx2/speed.json")
+    "$avx2/bench/speed" "${rest[@]}" \
+        --benchmark_filter='(/orient_(batch|soa)/float/(64|256)$)|^clock_add_chain/' \
+        --benchmark_out="${avx2_json[0]}" --benchmark_out_format=json >/dev/null
+fi
+python3 "$root/scripts/bench_table.py" "$json" "${avx2_json[@]}"

@@ -18,7 +18,11 @@ Benchmarks are named <op>/<library>/<scalar>/<N>. For every name the fastest rep
      ordinary stores: the goal's reference) and of the same with non-temporal stores
      (stream_*_nt, the ceiling of kernels that stream their output);
   3. the reference measurements (clock, STREAM).
-Usage: bench_table.py speed.json
+With a second JSON file (scripts/bench.sh on an AVX-512 machine: the float batch kernels at
+N = 64 and 256 and the clock, from a build for x86-64-v3, i.e. AVX2 and FMA), the batch table also
+prints those kernels' cycles per element from N = 64 to 256 in that build, and the compute-limit
+goals, which issue 5 states for AVX2, are judged on them (on the first file's otherwise).
+Usage: bench_table.py speed.json [speed-avx2.json]
 """
 import json
 import sys
@@ -59,9 +63,10 @@ def load(path):
     return data.get("context", {}), best
 
 
-def main(path):
-    context, best = load(path)
-    per = {}  # (op, library, scalar, n) -> (ns per element, bytes per second real)
+def per_element(best):
+    """(op, library, scalar, n) -> (ns per element, bytes per second real), and the clock in GHz
+    (None without the clock benchmark)."""
+    per = {}
     for name, (real, nbytes) in best.items():
         parts = name.split("/")
         if len(parts) != 4:
@@ -69,10 +74,26 @@ def main(path):
         op, lib, scalar, n = parts
         n = int(n)
         per[(op, lib, scalar, n)] = (real / n, nbytes / (real * 1e-9) if real > 0 else 0.0)
-
     ghz = None
     if ("clock_add_chain", "cpu", "int64", 100000) in per:
         ghz = 1.0 / per[("clock_add_chain", "cpu", "int64", 100000)][0]
+    return per, ghz
+
+
+def marginal_cycles(per, ghz, op, scalar):
+    """(t(SMALL_N) − t(TINY_N)) / (SMALL_N − TINY_N) in cycles, of the faster layout, or None."""
+    marginal = []
+    for l in ("orient_batch", "orient_soa"):
+        s_ns, t_ns = per.get((op, l, scalar, SMALL_N)), per.get((op, l, scalar, TINY_N))
+        if s_ns is not None and t_ns is not None and ghz:
+            marginal.append((s_ns[0] * SMALL_N - t_ns[0] * TINY_N) / (SMALL_N - TINY_N) * ghz)
+    return min(marginal) if marginal else None
+
+
+def main(path, avx2_path=None):
+    context, best = load(path)
+    per, ghz = per_element(best)
+    avx2, avx2_ghz = per_element(load(avx2_path)[1]) if avx2_path else ({}, None)
     stream, stream_nt = {}, {}
     for scalar in ("float", "double"):
         for ref, nt in ((stream, False), (stream_nt, True)):
@@ -100,7 +121,8 @@ def main(path):
           + ", ".join(f"{s} {stream[s] / 1e9:.1f} GB/s" for s in stream)
           + ("; with non-temporal stores: "
              + ", ".join(f"{s} {stream_nt[s] / 1e9:.1f} GB/s" for s in stream_nt) if stream_nt else "")
-          + f"; load average at start {context.get('load_avg', '?')}")
+          + f"; load average at start {context.get('load_avg', '?')}"
+          + (f"; x86-64-v3 (AVX2) build: clock {fmt(avx2_ghz)} GHz" if avx2_path else ""))
     print()
     print("Scalar operations (a loop calling each library's function; ratio < 1: orient faster)")
     print()
@@ -118,10 +140,12 @@ def main(path):
     print()
     print("Batch kernels (orient/batch.hpp; best of array-of-structures and structure-of-arrays)")
     print()
+    avx2_head = " cycles/elem, N = 64 → 256, AVX2 build |" if avx2_path else ""
     print("| op | scalar | N | layout | ns/elem | cycles/elem | cycles/elem at N = 256 |"
-          " cycles/elem, N = 64 → 256 | goal (cycles, float) | × scalar loop | 2 threads × 1 |"
-          " % of STREAM | % of non-temporal STREAM |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          " cycles/elem, N = 64 → 256 |" + avx2_head + " goal (cycles, float"
+          + (", judged on the AVX2 build" if avx2_path else "") + ") | × scalar loop |"
+          " 2 threads × 1 | % of STREAM | % of non-temporal STREAM |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|" + ("---|" if avx2_path else ""))
     for op, scalar, n in ops:
         if n in (SMALL_N, TINY_N):
             continue
@@ -137,16 +161,11 @@ def main(path):
         small = [ns(op, l, scalar, SMALL_N) for l in ("orient_batch", "orient_soa")
                  if ns(op, l, scalar, SMALL_N) is not None]
         c_small = min(small) * ghz if (small and ghz) else None
-        # Per layout: (t(SMALL_N) − t(TINY_N)) / (SMALL_N − TINY_N), in cycles; the faster layout.
-        marginal = []
-        for l in ("orient_batch", "orient_soa"):
-            s_ns, t_ns = ns(op, l, scalar, SMALL_N), ns(op, l, scalar, TINY_N)
-            if s_ns is not None and t_ns is not None and ghz:
-                marginal.append((s_ns * SMALL_N - t_ns * TINY_N) / (SMALL_N - TINY_N) * ghz)
-        c_marginal = min(marginal) if marginal else None
+        c_marginal = marginal_cycles(per, ghz, op, scalar)
+        c_avx2 = marginal_cycles(avx2, avx2_ghz, op, scalar) if avx2_path else None
         goal = CYCLE_GOALS.get(op)
         goal_txt = "–"
-        judged = next((c for c in (c_marginal, c_small, cycles) if c is not None), None)
+        judged = next((c for c in (c_avx2, c_marginal, c_small, cycles) if c is not None), None)
         if goal is not None and scalar == "float" and n == 65536:
             goal_txt = f"{goal:g} ({'met' if judged is not None and judged <= 1.5 * goal else 'not met'})"
         frac = frac_nt = None
@@ -156,7 +175,9 @@ def main(path):
             frac_nt = 100.0 * per[(op, lib, scalar, n)][1] / stream_nt[scalar]
         print(f"| {op} | {scalar} | {n} | {lib.replace('orient_', '')} | {fmt(b)} | "
               f"{fmt(cycles)} | {fmt(c_small) if n == 65536 else '–'} | "
-              f"{fmt(c_marginal) if n == 65536 else '–'} | {goal_txt} | {fmt(o / b if o else None)} | "
+              f"{fmt(c_marginal) if n == 65536 else '–'} | "
+              + (f"{fmt(c_avx2) if n == 65536 else '–'} | " if avx2_path else "")
+              + f"{goal_txt} | {fmt(o / b if o else None)} | "
               f"{fmt(soa / mt if (mt and soa) else None)} | {fmt(frac, 0)} | {fmt(frac_nt, 0)} |")
     print()
     euler = []
@@ -172,6 +193,6 @@ def main(path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
-    main(sys.argv[1])
+    main(*sys.argv[1:])

@@ -87,6 +87,25 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     endforeach()
 endif()
 
+# The batch nlerp's SIMD lanes (orient/batch/nlerp_lanes.hpp) are compiled for AVX targets
+# without AVX-512 only, which neither the default build nor an AVX-512 machine's -march=native copies
+# are: its test is built a second time for x86-64-v3 (AVX2 and FMA) where the compiler accepts
+# that and this processor runs it (test names end in " (AVX2)").
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
+    include(CheckCXXCompilerFlag)
+    check_cxx_compiler_flag(-march=x86-64-v3 ORIENT_COMPILER_HAS_MARCH_X86_64_V3)
+    file(STRINGS /proc/cpuinfo ORIENT_CPU_FLAGS REGEX "^flags" LIMIT_COUNT 1)
+    if(ORIENT_COMPILER_HAS_MARCH_X86_64_V3 AND ORIENT_CPU_FLAGS MATCHES " avx2 " AND
+       ORIENT_CPU_FLAGS MATCHES " fma " AND ORIENT_CPU_FLAGS MATCHES " bmi2 ")
+        add_executable(batch_nlerp_lanes_test_avx2 batch_nlerp_lanes_test.cpp)
+        target_link_libraries(batch_nlerp_lanes_test_avx2 PRIVATE orient_test_support)
+        target_compile_options(batch_nlerp_lanes_test_avx2 PRIVATE -march=x86-64-v3)
+        orient_test_optimization(batch_nlerp_lanes_test_avx2)
+        gtest_discover_tests(batch_nlerp_lanes_test_avx2 TEST_SUFFIX " (AVX2)"
+            DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+    endif()
+endif()
+
 # The package works from another project: installed (find_package) and as a subdirectory.
 add_test(NAME install_find_package
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

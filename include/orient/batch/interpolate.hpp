@@ -6,8 +6,9 @@
 // end ±b[i] exactly.
 // - nlerp: the scalar nlerp's blend (1 − t)·a + t·e, normalised as orient/batch/normalize.hpp does
 //   (branch-free 1/√, within 2 ulp per component of the scalar nlerp), branch-free so it
-//   vectorises. With the shortest path and unit inputs the blend's norm is at least 1/√2, so it
-//   never fails.
+//   vectorises; float with one t on AVX targets without AVX-512 in SIMD registers instead, each
+//   component divided by the vector square root of |n|² (orient/batch/nlerp_lanes.hpp). With the
+//   shortest path and unit inputs the blend's norm is at least 1/√2, so it never fails.
 // - slerp_fast: Eberly's polynomial slerp (orient::slerp_fast), branch-free and vectorised.
 // - slerp: the scalar slerp element by element (atan2, sin, cos per element: not vectorised),
 //   equal to it bit for bit.
@@ -23,6 +24,7 @@
 #include "inverse_sqrt.hpp"
 #include "loop.hpp"
 #include "multiply_add.hpp"
+#include "nlerp_lanes.hpp"
 #include "select.hpp"
 #include "soa.hpp"
 #include "streaming_stores.hpp"
@@ -72,6 +74,9 @@ struct Parameter {
 template<template<class> class Element>
 inline constexpr std::size_t elements_per_thread = cheap_elements_per_thread;
 
+template<Scalar T>
+struct NlerpInteriorElement;
+
 /// How the kernels below call an element type E<T>: `E<T>::at(a, b, t)` with one t per pair, or
 /// `E<T>(t)` once per batch (precomputing what depends on t only) then `e(a, b)` for each pair.
 /// out = element(a, b) over [0, n) of component arrays, with t per pair (t.values) or one t: the
@@ -89,6 +94,13 @@ interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const
             ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
         }
     } else {
+        // The nlerp with one t in float: in SIMD registers where the target has them
+        // (orient/batch/nlerp_lanes.hpp: its 1/√ by the vector square root and division).
+        if constexpr (std::is_same_v<T, float> && nlerp_lanes_available &&
+                      std::is_same_v<Element<T>, NlerpInteriorElement<T>>) {
+            nlerp_interior_lanes(ax, ay, az, aw, bx, by, bz, bw, element.t, n, ox, oy, oz, ow);
+            return;
+        }
         ORIENT_BATCH_INDEPENDENT
         for (std::size_t i = 0; i < n; ++i) {
             const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),

@@ -296,11 +296,6 @@ inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std
 /// arrays of this many elements (in the layout's roles), converted, and copied out.
 inline constexpr std::size_t euler_block = 256;
 
-/// The scalar types for which the to_euler kernel is compiled: as angle_kernels_compiled
-/// (orient/batch/vector_target.hpp); it runs where angle_kernels_run.
-template<class T>
-inline constexpr bool euler_compiled = angle_kernels_compiled<T>;
-
 /// euler_kernel with the layout and lock threshold bound, for call_kernel.
 template<class T>
 struct EulerKernel {
@@ -420,7 +415,7 @@ inline void to_euler(std::type_identity_t<std::span<const Quat<T>>> q, const Eul
     detail::run(
         policy, q.size(),
         [=, &L](std::size_t begin, std::size_t end) {
-            if constexpr (detail::euler_compiled<T>) {
+            if constexpr (detail::angle_kernels_compiled<T>) {
                 if (detail::angle_kernels_run<T>()) {
                     constexpr std::size_t B = detail::euler_block;
                     alignas(64) T c[4][B], o[3][B];
@@ -465,7 +460,7 @@ inline void to_euler(std::type_identity_t<QuatSoA<const T>> q, const EulerSequen
     detail::run(
         policy, q.size(),
         [=, &L](std::size_t begin, std::size_t end) {
-            if constexpr (detail::euler_compiled<T>) {
+            if constexpr (detail::angle_kernels_compiled<T>) {
                 if (detail::angle_kernels_run<T>()) {
                     const T* v[3] = {qx + begin, qy + begin, qz + begin};
                     detail::call_kernel<T>(detail::EulerKernel<T>{L, k}, v[L.i], v[L.j], v[L.k],

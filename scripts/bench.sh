@@ -10,7 +10,8 @@
 # Run it on an idle machine: every other process shows up in the numbers.
 # Installs the Debian packages it needs when they are missing (as root).
 # Usage: scripts/bench.sh [Google Benchmark options], default
-#        --benchmark_repetitions=5 --benchmark_min_time=0.2 (the table takes the minimum);
+#        --benchmark_repetitions=5 --benchmark_min_time=0.2 --benchmark_enable_random_interleaving=true
+#        (the table takes the minimum);
 #        e.g. scripts/bench.sh --benchmark_filter='^(quat_product|nlerp)/' --benchmark_repetitions=3
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -24,7 +25,11 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DORIENT_BUILD_
     -DORIENT_BUILD_TESTS=OFF -DORIENT_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "$build" --target speed -j 2 >/dev/null
 args=("$@")
-((${#args[@]})) || args=(--benchmark_repetitions=5 --benchmark_min_time=0.2)
+# Repetitions in random order among all the benchmarks' (Google Benchmark's random interleaving),
+# so that a noisy stretch of the machine's time does not fall on all repetitions of one library's
+# loop: the table takes each benchmark's fastest repetition.
+((${#args[@]})) || args=(--benchmark_repetitions=5 --benchmark_min_time=0.2
+    --benchmark_enable_random_interleaving=true)
 json="$build/speed.json"
 "$build/bench/speed" "${args[@]}" --benchmark_out="$json" --benchmark_out_format=json >/dev/null
 # On a processor with AVX-512, -march=native vectorises with 512-bit registers, but the batch

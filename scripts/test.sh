@@ -31,7 +31,9 @@ if [[ $which == all || $which == release ]]; then
         -DORIENT_TEST_OPTIMIZATION=-O2 -DORIENT_TEST_NATIVE=ON -DORIENT_BUILD_BENCH=ON
 fi
 if [[ $which == all || $which == sanitize ]]; then
-    # Without the benchmark programs (the release stage builds them and runs speed_smoke). On
+    # Without the benchmark programs (the release stage builds them and runs speed_smoke), the
+    # batch headers' warning checks (compiler runs that do not depend on this build's flags) and
+    # the batch tests' " (no dispatch)" copies, which the release stage runs: CI's time. On
     # x86-64 for x86-64-v2 (SSE4.1), where the batch angle kernels are used (on baseline SSE2 the
     # batch conversions call the scalar ones: orient/batch/vector_target.hpp), so that they run
     # under the sanitizers too.
@@ -39,5 +41,6 @@ if [[ $which == all || $which == sanitize ]]; then
     [[ $(uname -m) == x86_64 ]] && march=(-DCMAKE_CXX_FLAGS=-march=x86-64-v2)
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
         run debug-clang-asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
-        -DORIENT_SANITIZE=address,undefined -DORIENT_BUILD_FUZZ=ON "${march[@]}"
+        -DORIENT_SANITIZE=address,undefined -DORIENT_BUILD_FUZZ=ON \
+        -DORIENT_TEST_HEADER_WARNINGS=OFF -DORIENT_TEST_NO_DISPATCH=OFF "${march[@]}"
 fi

@@ -75,7 +75,11 @@ endif()
 # conversions element by element on baseline x86-64, the SSE4.1 kernels on x86-64-v2) is tested
 # by the same programs built with the dispatch off, <name>_no_dispatch (test names end in
 # " (no dispatch)").
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+# scripts/test.sh builds them in its release stage only (ORIENT_TEST_NO_DISPATCH=OFF in the
+# sanitizer stage, to keep CI inside its time: there the kernels' AVX2 forms run under the
+# sanitizers, and the SSE code of orient/batch/matrix_elements.hpp is compiled either way).
+option(ORIENT_TEST_NO_DISPATCH "Also build the batch tests with the runtime dispatch off" ON)
+if(ORIENT_TEST_NO_DISPATCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     foreach(name batch_test batch_angles_test)
         add_executable(${name}_no_dispatch ${name}.cpp)
         target_link_libraries(${name}_no_dispatch PRIVATE orient_test_support)
@@ -128,8 +132,14 @@ set_tests_properties(install_find_package install_add_subdirectory install_pkg_c
 # -O2, for baseline x86-64 and for x86-64-v3 (AVX2, FMA) where the target is x86-64. (clang
 # reports, at -O2 and up only, loops it was asked to vectorise and could not; the sanitizer
 # stage builds without optimisation and would not see it.)
+# They do not depend on the build's own flags, so scripts/test.sh runs them in its release stage
+# only (ORIENT_TEST_HEADER_WARNINGS=OFF in the sanitizer stage).
+option(ORIENT_TEST_HEADER_WARNINGS "Test that the batch headers compile free of warnings" ON)
 set(ORIENT_WARNING_FLAGS -std=c++20 -Wall -Wextra -Wpedantic -Werror -O2)
 foreach(compiler g++ clang++)
+    if(NOT ORIENT_TEST_HEADER_WARNINGS)
+        break()
+    endif()
     find_program(ORIENT_${compiler}_PATH ${compiler})
     if(NOT ORIENT_${compiler}_PATH)
         continue()

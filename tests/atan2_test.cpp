@@ -8,7 +8,9 @@
 
 #include <orient/detail/atan2.hpp>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -166,6 +168,41 @@ TEST(Atan2FloatTwoPoint, WithinItsBoundAndSignedZeros) {
             EXPECT_EQ(gx, wx) << "atan2(" << x << ", " << y << ")";
             EXPECT_EQ(std::signbit(gx), std::signbit(wx)) << "atan2(" << x << ", " << y << ")";
         }
+}
+
+// The two stages the Euler kernel runs as separate loops, with the forms for a non-negative x
+// (the Tait–Bryan middle angle's |ab||cd|) and a non-negative y (the proper middle angle's
+// 2|ab||cd|): the same bits as atan2_float_two_point where their precondition holds (+0
+// included), including the signed zeros.
+TEST(Atan2FloatTwoPoint, StagesAndSignSpecialisedFormsAreTheWholeForm) {
+    auto inputs = atan2_inputs<float>(orient::test::sweep_count(100000, 64));
+    for (const float z : {0.0f, -0.0f, 0x1p-149f, -0x1p-149f, 1.0f, -1.0f})
+        for (const float w : {0.0f, 0x1p-149f, 1.0f, 0x1p+100f})
+            inputs.emplace_back(z, w), inputs.emplace_back(w, z);
+    namespace od = orient::detail;
+    const auto bits = [](float v) { return std::bit_cast<std::uint32_t>(v); };
+    std::size_t checked = 0;
+    for (const auto& [y0, x0] : inputs) {
+        if (!(std::max(std::abs(x0), std::abs(y0)) < 0x1p+127f)) continue;
+        float r, r_lo, k;
+        std::uint32_t signs;
+        od::atan2_float_two_point_reduce(y0, x0, r, r_lo, k, signs);
+        ASSERT_EQ(bits(od::atan2_float_two_point_finish(r, r_lo, k, signs)),
+                  bits(od::atan2_float_two_point(y0, x0)))
+            << std::hexfloat << "atan2(" << y0 << ", " << x0 << ")";
+        // x with its sign bit cleared, then y so.
+        const float x = std::abs(x0), y = std::abs(y0);
+        od::atan2_float_two_point_reduce<true, false>(y0, x, r, r_lo, k, signs);
+        ASSERT_EQ(bits(od::atan2_float_two_point_finish(r, r_lo, k, signs)),
+                  bits(od::atan2_float_two_point(y0, x)))
+            << std::hexfloat << "atan2(" << y0 << ", " << x << ")";
+        od::atan2_float_two_point_reduce<false, true>(y, x0, r, r_lo, k, signs);
+        ASSERT_EQ(bits(od::atan2_float_two_point_finish(r, r_lo, k, signs)),
+                  bits(od::atan2_float_two_point(y, x0)))
+            << std::hexfloat << "atan2(" << y << ", " << x0 << ")";
+        ++checked;
+    }
+    EXPECT_GT(checked, inputs.size() / 2);
 }
 
 // The first-quadrant forms for to_axis_angle (atan2_nonnegative_compensated and

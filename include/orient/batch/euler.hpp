@@ -7,18 +7,19 @@
 // flag is set when a `locked` span is given).
 // The sequence is decoded once per call (its axes, frame, permutation sign and the lock
 // threshold tan(τ/2), orient::detail::gimbal_lock_threshold).
-// - to_euler, float and double: a vectorised kernel (no branch in its loop; orient's branch-free
-//   atan2, orient/detail/atan2.hpp) computing the core's Bernardes–Viollet formulas: the outer
-//   angles from the same atan2 arguments as the scalar to_euler, the middle angle from
-//   √(|a+ib|²·|c+id|²) (one square root, by the batch inverse square root) instead of the two
-//   norms, and the lock test on the squared norms (|c+id|² ≤ k²·|a+ib|²). So an element equals
-//   the scalar to_euler within a few ulps (tests/batch_test.cpp measures it), except within
-//   rounding of the lock threshold, where the two may decide the lock differently (both results
-//   are then the same rotation within the lock tolerance). Its atan2 is the scalar path's for
-//   double (atan2_compensated, 0.53 ulp) and atan2_float_two_point for float (in float, within 0.85
-//   ulp, where the scalar path's evaluates in double and rounds once: 0.5 ulp). Quaternions whose
-//   squared norm lies outside [2^−500, 2^500] (double) or [2^−60, 2^60] (float), or that are not
-//   finite, are recomputed by the scalar to_euler after the vector loop.
+// - to_euler, float and double: a vectorised kernel (no branch in its loops; orient's branch-free
+//   atan2, orient/detail/atan2.hpp; per block of 64 elements a loop forming the atan2 arguments,
+//   then loops evaluating them: shorter dependency chains, more elements in flight) computing the
+//   core's Bernardes–Viollet formulas: the outer angles from the same atan2 arguments as the scalar
+//   to_euler, the middle angle from √(|a+ib|²·|c+id|²) (one square root, by the batch inverse
+//   square root) instead of the two norms, and the lock test on the squared norms (|c+id|² ≤
+//   k²·|a+ib|²). So an element equals the scalar to_euler within a few ulps (tests/batch_test.cpp
+//   measures it), except within rounding of the lock threshold, where the two may decide the lock
+//   differently (both results are then the same rotation within the lock tolerance). Its atan2 is
+//   the scalar path's for double (atan2_compensated, 0.53 ulp) and atan2_float_two_point for float
+//   (in float, within 0.85 ulp, where the scalar path's evaluates in double and rounds once: 0.5
+//   ulp). Quaternions whose squared norm lies outside [2^−500, 2^500] (double) or [2^−60, 2^60]
+//   (float), or that are not finite, are recomputed by the scalar to_euler after the vector loops.
 // - to_quat, float and double: a vectorised kernel (no branch in its loop) computing the scalar
 //   to_quat's product (orient::detail::axis_rotation_product: the same products and sums in the
 //   same order) from the half-angles' sin and cos by orient's branch-free sincos
@@ -46,6 +47,9 @@
 #include "loop.hpp"
 #include "select.hpp"
 #include "soa.hpp"
+
+#include <algorithm>
+#include <cstdint>
 
 ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
@@ -177,14 +181,17 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element_rejected(T A, T C) {
     return !(S >= EulerKernelRange<T>::lo) | !(S <= EulerKernelRange<T>::hi);
 }
 
-/// One element of the vectorised to_euler: the components in the layout's roles (q_i, q_j, q_k
-/// with the permutation sign eps applied to q_k, and w), k2 = k² for the lock threshold k, flip =
-/// −1 when the layout negates the third Tait–Bryan angle. Writes the sequence's three angles
-/// and returns euler_element_rejected (then the outputs are to be recomputed).
+/// The atan2 arguments of one element of the vectorised to_euler, from the components in the
+/// layout's roles (q_i, q_j, q_k with the permutation sign eps applied to q_k, and w), k2 = k²
+/// for the lock threshold k and flip = −1 when the layout negates the third Tait–Bryan angle:
+/// the middle angle is atan2(ym, xm), the outer angles t0 = atan2(y0, x0) and t2 = atan2(y2, x2)
+/// (flip applied to y2: atan2(−y, x) = −atan2(y, x) for orient's atan2, apart from the sign of
+/// ±π, which euler_angles makes π), t2 the first angle of intrinsic sequences and t0 the third,
+/// the other way round for extrinsic ones. Returns euler_element_rejected (then the element is
+/// to be recomputed).
 template<class T, bool Tait, bool Intrinsic>
-ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T flip, T& out0, T& out1,
-                                              T& out2) {
-    constexpr auto atan2_rounded = euler_atan2<T>;
+ORIENT_BATCH_ALWAYS_INLINE bool euler_arguments(T qi, T qj, T qk, T w, T k2, T flip, T& ym, T& xm,
+                                                T& y0, T& x0, T& y2, T& x2) {
     const auto [a, b, c, d] = euler_components<T, Tait>(qi, qj, qk, w);
     const T A = a * a + b * b, C = c * c + d * d;
     const bool rejected = euler_element_rejected(A, C);
@@ -195,11 +202,10 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T fli
     const T root = sqrt_nonnegative(A * C);
     // Middle angle: proper t2 = 2·atan2(|cd|, |ab|) = atan2(2|ab||cd|, A − C) (in [0, π]);
     // Tait–Bryan m = atan2(2(w q_j − q_i q_k), |ab||cd|) as the scalar euler_middle.
-    T middle;
     if constexpr (Tait)
-        middle = atan2_rounded(T(2) * (w * qj - qi * qk), root);
+        ym = T(2) * (w * qj - qi * qk), xm = root;
     else
-        middle = atan2_rounded(T(2) * root, A - C);
+        ym = T(2) * root, xm = A - C;
     // The outer angles from the scalar to_euler's atan2 arguments, chosen per element: at low lock
     // the determined slot takes t1 + t3 = arg((a + ib)²), at high lock t3 − t1 = arg((c + id)²)
     // (extrinsic: its negative, −atan2(y, x) = atan2(−y, x)), and the other slot atan2(0, 1) = 0.
@@ -207,35 +213,81 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element(T qi, T qj, T qk, T w, T k2, T fli
     const T cd2 = T(2) * c * d, cdd = c * c - d * d;
     const T y0n = b * c - a * d, x0n = a * c + b * d;
     const T y2n = b * c + a * d, x2n = a * c - b * d;
-    T y0, x0, y2, x2;
     if constexpr (Intrinsic) {
         y0 = select(locked, T(0), y0n), x0 = select(locked, T(1), x0n);
-        y2 = select(low, ab2, select(high, cd2, y2n));
+        y2 = flip * select(low, ab2, select(high, cd2, y2n));
         x2 = select(low, abd, select(high, cdd, x2n));
     } else {
         y0 = select(low, ab2, select(high, -cd2, y0n));
         x0 = select(low, abd, select(high, cdd, x0n));
-        y2 = select(locked, T(0), y2n), x2 = select(locked, T(1), x2n);
+        y2 = flip * select(locked, T(0), y2n), x2 = select(locked, T(1), x2n);
     }
-    const T p = pi<T>();
-    T t0 = atan2_rounded(y0, x0), t2 = atan2_rounded(y2, x2);
-    t0 = select(t0 <= -p, p, t0);
-    t2 = select(t2 <= -p, p, t2) * flip;
-    T first = Intrinsic ? t2 : t0, third = Intrinsic ? t0 : t2;
-    out0 = select(first <= -p, p, first);
-    out1 = middle;
-    out2 = select(third <= -p, p, third);
     return rejected;
 }
 
-/// The squares A = |a + ib|², C = |c + id|² euler_element forms, by the same expressions.
+/// The block of elements the vectorised to_euler takes through euler_arguments and then
+/// euler_angles: two loops (float: three) over the block instead of one over the array, each with
+/// a shorter dependency chain per element, so that the processor overlaps more elements (one
+/// loop over the array took 1.4 times as long in float, 1.1 times in double: AVX2 on Zen 5,
+/// docs/speed.md). The block's intermediate arrays stay in L1.
+inline constexpr std::size_t euler_kernel_block = 64;
+
+/// atan2(y, x) made canonical: −π (y = −0 or a negative y that rounds it there, x < 0) is π.
+template<class T>
+ORIENT_BATCH_ALWAYS_INLINE T canonical_angle(T t) {
+    const T p = pi<T>();
+    return select(t <= -p, p, t);
+}
+
+/// The angles of m ≤ euler_kernel_block elements from euler_arguments' arguments: middle[e] =
+/// atan2(ym[e], xm[e]), t0[e] and t2[e] the outer angles, canonical (in (−π, π]). float: by
+/// atan2_float_two_point in its two stages, each a loop over the block; double: by
+/// atan2_compensated, one loop.
+template<class T, bool Tait>
+inline void euler_angles(const T* ym, const T* xm, const T* y0, const T* x0, const T* y2,
+                         const T* x2, std::size_t m, T* middle, T* t0, T* t2) {
+    if constexpr (std::is_same_v<T, float>) {
+        namespace od = orient::detail;
+        constexpr std::size_t B = euler_kernel_block;
+        alignas(64) float r[3][B], r_lo[3][B], k[3][B];
+        alignas(64) std::uint32_t signs[3][B];
+        // Tait–Bryan: xm = |ab||cd| ≥ +0; proper: ym = 2|ab||cd| ≥ +0.
+        ORIENT_BATCH_INDEPENDENT
+        for (std::size_t e = 0; e < m; ++e) {
+            od::atan2_float_two_point_reduce<Tait, !Tait>(ym[e], xm[e], r[0][e], r_lo[0][e],
+                                                          k[0][e], signs[0][e]);
+            od::atan2_float_two_point_reduce(y0[e], x0[e], r[1][e], r_lo[1][e], k[1][e],
+                                             signs[1][e]);
+            od::atan2_float_two_point_reduce(y2[e], x2[e], r[2][e], r_lo[2][e], k[2][e],
+                                             signs[2][e]);
+        }
+        ORIENT_BATCH_INDEPENDENT
+        for (std::size_t e = 0; e < m; ++e) {
+            middle[e] = od::atan2_float_two_point_finish(r[0][e], r_lo[0][e], k[0][e], signs[0][e]);
+            t0[e] = canonical_angle(
+                od::atan2_float_two_point_finish(r[1][e], r_lo[1][e], k[1][e], signs[1][e]));
+            t2[e] = canonical_angle(
+                od::atan2_float_two_point_finish(r[2][e], r_lo[2][e], k[2][e], signs[2][e]));
+        }
+    } else {
+        constexpr auto atan2_rounded = euler_atan2<T>;
+        ORIENT_BATCH_INDEPENDENT
+        for (std::size_t e = 0; e < m; ++e) {
+            middle[e] = atan2_rounded(ym[e], xm[e]);
+            t0[e] = canonical_angle(atan2_rounded(y0[e], x0[e]));
+            t2[e] = canonical_angle(atan2_rounded(y2[e], x2[e]));
+        }
+    }
+}
+
+/// The squares A = |a + ib|², C = |c + id|² euler_arguments forms, by the same expressions.
 template<class T, bool Tait>
 ORIENT_BATCH_ALWAYS_INLINE std::array<T, 2> euler_squares(T qi, T qj, T qk, T w) {
     const auto [a, b, c, d] = euler_components<T, Tait>(qi, qj, qk, w);
     return {a * a + b * b, c * c + d * d};
 }
 
-/// The lock flag euler_element decides, from the same squares.
+/// The lock flag euler_arguments decides, from the same squares.
 template<class T, bool Tait>
 ORIENT_BATCH_ALWAYS_INLINE bool euler_element_locked(T qi, T qj, T qk, T w, T k2) {
     const auto [A, C] = euler_squares<T, Tait>(qi, qj, qk, w);
@@ -251,15 +303,25 @@ inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std
                          bool* locked) {
     const T eps = T(L.eps), flip = (Tait && L.eps < 0) ? T(-1) : T(1), k2 = k * k;
     int rejected = 0;
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < n; ++e)
-        rejected |= int(euler_element<T, Tait, Intrinsic>(qi[e], qj[e], qk[e] * eps, qw[e], k2,
-                                                          flip, o0[e], o1[e], o2[e]));
+    constexpr std::size_t B = euler_kernel_block;
+    alignas(64) T ym[B], xm[B], y0[B], x0[B], y2[B], x2[B];
+    for (std::size_t begin = 0; begin < n; begin += B) {
+        const std::size_t m = std::min(B, n - begin);
+        const T *bi = qi + begin, *bj = qj + begin, *bk = qk + begin, *bw = qw + begin;
+        ORIENT_BATCH_INDEPENDENT
+        for (std::size_t e = 0; e < m; ++e)
+            rejected |=
+                int(euler_arguments<T, Tait, Intrinsic>(bi[e], bj[e], bk[e] * eps, bw[e], k2, flip,
+                                                        ym[e], xm[e], y0[e], x0[e], y2[e], x2[e]));
+        // Intrinsic: t2 is the first angle, t0 the third; extrinsic the other way round.
+        euler_angles<T, Tait>(ym, xm, y0, x0, y2, x2, m, o1 + begin, (Intrinsic ? o2 : o0) + begin,
+                              (Intrinsic ? o0 : o2) + begin);
+    }
     if (locked)
         for (std::size_t e = 0; e < n; ++e)
             locked[e] = euler_element_locked<T, Tait>(qi[e], qj[e], qk[e] * eps, qw[e], k2);
     if (!rejected) return;
-    // The elements euler_element rejected, by the same test on the same squares (not the whole
+    // The elements euler_arguments rejected, by the same test on the same squares (not the whole
     // element again).
     for (std::size_t e = 0; e < n; ++e) {
         const auto [A, C] = euler_squares<T, Tait>(qi[e], qj[e], qk[e] * eps, qw[e]);

@@ -397,6 +397,87 @@ ORIENT_BATCH_ALWAYS_INLINE double atan2_nonnegative_compensated(double y, double
     return atan2_compensated_from<Vector, false>(n, d, c1, t, a_hi, a_lo, base_hi, base_lo, sa);
 }
 
+/// The first stage of atan2_float_two_point(y, x) (below, with the method): writes r and r_lo (the
+/// reduced argument in two parts), k (the multiple of π/4 of the octant and the reduction, 0 … 4)
+/// and signs: bit 31 the sign sa of atan(r) in the result, bit 30 the sign of y. XNonNegative: the
+/// caller guarantees that x's sign bit is clear (x ≥ +0), YNonNegative the same for y; the values
+/// are then those of the general form with fewer operations.
+template<bool XNonNegative = false, bool YNonNegative = false>
+ORIENT_BATCH_ALWAYS_INLINE void atan2_float_two_point_reduce(float y, float x, float& r_out,
+                                                             float& r_lo_out, float& k_out,
+                                                             std::uint32_t& signs_out) {
+    using batch::detail::select;
+    constexpr std::uint32_t sign = 0x80000000u;
+    const float ax = std::fabs(x), ay = std::fabs(y);
+    const bool swap = ay > ax;
+    // Both scaled exactly by the power of two that brings d into [1, 2) (subnormal d too; the
+    // ratio is unchanged): then 1/(n + d) is in (1/4, 1] and the remainder below stays exact
+    // wherever the result is above 2^−100. d = 0 (then n = 0) becomes 2^−100, which gives r = 0
+    // without a select (for d in [1, 2) the 2^−100 rounds away).
+    const float d0 = select(swap, ay, ax), sc = exponent_scale(d0);
+    const float n = select(swap, ax, ay) * sc;                      // 0 ≤ n ≤ d
+    const float d = batch::detail::multiply_add(d0, sc, 0x1p-100f); // d0·sc exact
+    const bool big = n + n > d;
+    const float num = n - select(big, d, 0.0f); // exact
+    const float m = select(big, n, 0.0f);
+    const float den = d + m, den_lo = (d - den) + m; // den + den_lo = d + m exactly
+    const float inv = 1.0f / den;
+    const float r = num * inv;
+    // num − r·(den + den_lo), exactly: fused, or from halves of r and den (atan2_remainder).
+    float rem;
+    if constexpr (batch::detail::multiply_add_fuses<float>)
+        rem = std::fma(-r, den_lo, std::fma(-r, den, num));
+    else
+        rem = atan2_remainder<float>(num, 0.0f, den, den_lo, r);
+    // The octant, as base + sa·atan(n/d): base 0 (x ≥ 0) or π (x < 0, or −0) and sa = the sign
+    // of x when |y| ≤ |x|; base π/2 and sa = −(the sign of x) when |y| > |x|. With atan(n/d) =
+    // kc·π/4 + atan(r): k = base/(π/4) + sa·kc, and the result k·π/4 + sa·atan(r).
+    const std::uint32_t swap_bit = swap ? sign : 0u;
+    const std::uint32_t sa =
+        XNonNegative ? swap_bit : (std::bit_cast<std::uint32_t>(x) & sign) ^ swap_bit;
+    float base_k;
+    if constexpr (XNonNegative) {
+        base_k = select(swap, 2.0f, 0.0f);
+    } else {
+        const std::uint32_t x_negative =
+            static_cast<std::uint32_t>(std::bit_cast<std::int32_t>(x) >> 31); // all ones or 0
+        base_k = select(swap, 2.0f,
+                        std::bit_cast<float>(x_negative & std::bit_cast<std::uint32_t>(4.0f)));
+    }
+    const float kc = select(big, 1.0f, 0.0f);
+    r_out = r;
+    r_lo_out = rem * inv;
+    k_out = base_k + std::bit_cast<float>(std::bit_cast<std::uint32_t>(kc) ^ sa); // exact
+    signs_out = YNonNegative ? sa : sa | ((std::bit_cast<std::uint32_t>(y) & sign) >> 1);
+}
+
+/// The second stage of atan2_float_two_point: the result from atan2_float_two_point_reduce's
+/// r, r_lo, k and signs.
+ORIENT_BATCH_ALWAYS_INLINE float atan2_float_two_point_finish(float r, float r_lo, float k,
+                                                              std::uint32_t signs) {
+    constexpr auto fma = batch::detail::multiply_add<float>;
+    constexpr std::uint32_t sign = 0x80000000u;
+    // π/4 = quarter_hi + quarter_lo, quarter_hi with 22 significant bits.
+    constexpr float quarter_hi = 0x1.921fbp-1f;
+    constexpr float quarter_lo = float(0.78539816339744830962 - double(quarter_hi));
+    const float s = r * r;
+    const float poly = fma(fma(fma(fma(fma(0x1.5a2b0ep-5f, s, -0x1.51538ap-4f), s, 0x1.c2d782p-4f),
+                                   s, -0x1.247348p-3f),
+                               s, 0x1.9998f2p-3f),
+                           s, -0x1.555556p-2f);
+    const float tail = fma(r * s, poly, fma(-r_lo, s, r_lo)); // atan(r + r_lo) − r
+    const std::uint32_t sa = signs & sign;
+    const auto with_sa = [sa](float v) {
+        return std::bit_cast<float>(std::bit_cast<std::uint32_t>(v) ^ sa);
+    };
+    const float base = k * quarter_hi; // exact
+    // base + sa·r by a fast two-sum (|base| ≥ π/4 > |r|, or base = 0).
+    const float head = base + with_sa(r);
+    const float err = (base - head) + with_sa(r);
+    const float a = head + (err + (with_sa(tail) + k * quarter_lo)); // ≥ 0
+    return std::bit_cast<float>(std::bit_cast<std::uint32_t>(a) | ((signs << 1) & sign));
+}
+
 /// atan2(y, x) for float in float, for the vectorised Euler kernel: within 0.85 ulp for results
 /// above 2^−100, 2 ulp below (tests/atan2_test.cpp measures both; glibc's atan2f: 1.5 ulp), at
 /// twice the vector width of atan2_float (which evaluates in double) and with two fixed points
@@ -415,51 +496,18 @@ ORIENT_BATCH_ALWAYS_INLINE double atan2_nonnegative_compensated(double y, double
 /// π/4 of the reduction make one multiple k·π/4 (k = 0 … 4) in two parts, k·hi exact (hi is π/4
 /// to 22 bits); k·hi + sa·r (sa = ±1) is summed by an exact fast two-sum and the small terms
 /// are added to its error, so the result rounds about once (and is ±(r + small terms) for k = 0,
-/// keeping the relative accuracy of small results).
+/// keeping the relative accuracy of small results). Products by sa = ±1 are sign-bit flips.
+/// In two stages, atan2_float_two_point_reduce (up to r, r_lo, k and the signs) and
+/// atan2_float_two_point_finish (the polynomial and the octant), so that a kernel can run them
+/// as two loops over a block: each loop's dependency chain is then half as long, and the
+/// processor overlaps more elements (the float Euler kernel, orient/batch/euler.hpp, is 1.1
+/// times as fast as with both stages in one loop: AVX2 on Zen 5). atan2_float_two_point is the two
+/// in one.
 ORIENT_BATCH_ALWAYS_INLINE float atan2_float_two_point(float y, float x) {
-    using batch::detail::select;
-    constexpr auto fma = batch::detail::multiply_add<float>;
-    // π/4 = quarter_hi + quarter_lo, quarter_hi with 22 significant bits.
-    constexpr float quarter_hi = 0x1.921fbp-1f;
-    constexpr float quarter_lo = float(0.78539816339744830962 - double(quarter_hi));
-    const float ax = std::fabs(x), ay = std::fabs(y);
-    const bool swap = ay > ax;
-    // Both scaled exactly by the power of two that brings d into [1, 2) (subnormal d too; the
-    // ratio is unchanged): then 1/(n + d) is in (1/4, 1] and the remainder below stays exact
-    // wherever the result is above 2^−100.
-    const float d0 = select(swap, ay, ax), sc = exponent_scale(d0);
-    const float n = select(swap, ax, ay) * sc, d = d0 * sc; // 0 ≤ n ≤ d
-    const bool big = n > 0.5f * d;
-    const float num = n - select(big, d, 0.0f); // exact
-    const float m = select(big, n, 0.0f);
-    const float den = d + m, den_lo = (d - den) + m;         // den + den_lo = d + m exactly
-    const float inv = 1.0f / select(den == 0.0f, 1.0f, den); // d = 0 (then n = 0): r = 0
-    const float r = num * inv;
-    // num − r·(den + den_lo), exactly: fused, or from halves of r and den (atan2_remainder).
-    float rem;
-    if constexpr (batch::detail::multiply_add_fuses<float>)
-        rem = std::fma(-r, den_lo, std::fma(-r, den, num));
-    else
-        rem = atan2_remainder<float>(num, 0.0f, den, den_lo, r);
-    const float r_lo = rem * inv;
-    const float s = r * r;
-    const float poly = fma(fma(fma(fma(fma(0x1.5a2b0ep-5f, s, -0x1.51538ap-4f), s, 0x1.c2d782p-4f),
-                                   s, -0x1.247348p-3f),
-                               s, 0x1.9998f2p-3f),
-                           s, -0x1.555556p-2f);
-    const float tail = fma(r * s, poly, fma(-r_lo, s, r_lo)); // atan(r + r_lo) − r
-    // The octant, as base + sa·atan(n/d): base 0 (x ≥ 0) or π (x < 0, or −0) and sa = the sign
-    // of x when |y| ≤ |x|; base π/2 and sa = −(the sign of x) when |y| > |x|. With atan(n/d) =
-    // kc·π/4 + atan(r): k = base/(π/4) + sa·kc, and the result k·π/4 + sa·atan(r).
-    const float sx = sign_of(x);
-    const float sa = select(swap, -sx, sx);
-    const float k = fma(sa, select(big, 1.0f, 0.0f), select(swap, 2.0f, fma(-2.0f, sx, 2.0f)));
-    const float base = k * quarter_hi; // exact
-    // base + sa·r by a fast two-sum (|base| ≥ π/4 > |r|, or base = 0), products by ±1 exact.
-    const float head = fma(sa, r, base);
-    const float err = fma(sa, r, base - head);
-    const float a = head + (err + fma(sa, tail, k * quarter_lo)); // ≥ 0
-    return with_sign_of(a, y);
+    float r, r_lo, k;
+    std::uint32_t signs;
+    atan2_float_two_point_reduce(y, x, r, r_lo, k, signs);
+    return atan2_float_two_point_finish(r, r_lo, k, signs);
 }
 
 // The scalar forms. In scalar code a select is a `c ? a : b`, and GCC compiles those of the

@@ -101,11 +101,18 @@ interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const
             nlerp_interior_lanes(ax, ay, az, aw, bx, by, bz, bw, element.t, n, ox, oy, oz, ow);
             return;
         }
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = 0; i < n; ++i) {
-            const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
-                                      Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]));
-            ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+        // The fast slerp with one t: in two loops per block
+        // (SlerpFastKernel::components_in_stages).
+        if constexpr (requires { requires Element<T>::in_stages; }) {
+            element.components_in_stages(ax, ay, az, aw, bx, by, bz, bw, n, ox, oy, oz, ow);
+            return;
+        } else {
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < n; ++i) {
+                const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
+                                          Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]));
+                ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
+            }
         }
     }
 }
@@ -330,6 +337,71 @@ struct SlerpFastKernel {
     /// One element with its own t (the kernels' per-pair form, every Half alike).
     ORIENT_BATCH_ALWAYS_INLINE static Quat<T> at(const Quat<T>& a, const Quat<T>& b, T t) {
         return SlerpFastKernel<T, HalfArc::per_element>(t)(a, b);
+    }
+
+    /// The block of pairs components_in_stages takes through each of its two loops.
+    static constexpr std::size_t stage_block = 64;
+    /// Whether the kernels take components_in_stages (one t): not where the target has AVX-512,
+    /// whose 16-lane loop measured as fast in L1 and slower beyond in stages (float, N = 65,536:
+    /// 63 → 74–79 µs; N = 4,000,000 float and double 5–35 % slower; docs/speed.md).
+#if defined(__AVX512F__)
+    static constexpr bool in_stages = false;
+#else
+    static constexpr bool in_stages = Half != HalfArc::per_element;
+#endif
+
+    /// out = (*this)(a, b) over [0, n) of component arrays (one t: Half is first or second),
+    /// the same values in two loops per block of stage_block pairs: the midpoint m, y and the
+    /// path's sign, then the weights and the blend. Each loop's dependency chain is then about
+    /// half the element's (the 1/√ and the weights' polynomials were one chain), and the
+    /// processor overlaps more elements: float, AVX2 on Zen 5, 6.1 → 4.6 cycles per element
+    /// (docs/speed.md).
+    ORIENT_BATCH_ALWAYS_INLINE void components_in_stages(const T* ax, const T* ay, const T* az,
+                                                         const T* aw, const T* bx, const T* by,
+                                                         const T* bz, const T* bw, std::size_t n,
+                                                         T* ox, T* oy, T* oz, T* ow) const
+        requires(Half != HalfArc::per_element) {
+        constexpr std::size_t B = stage_block;
+        alignas(64) T mx[B], my[B], mz[B], mw[B], ys[B], signs[B];
+        for (std::size_t begin = 0; begin < n; begin += B) {
+            const std::size_t m = n - begin < B ? n - begin : B;
+            const T *pax = ax + begin, *pay = ay + begin, *paz = az + begin, *paw = aw + begin;
+            const T *pbx = bx + begin, *pby = by + begin, *pbz = bz + begin, *pbw = bw + begin;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < m; ++i) {
+                const Quat<T> a = Quat<T>::from_xyzw(pax[i], pay[i], paz[i], paw[i]);
+                const Quat<T> b = Quat<T>::from_xyzw(pbx[i], pby[i], pbz[i], pbw[i]);
+                // As operator(): the path's sign from dot(a, b) rounded as the scalar one.
+                const bool flip = dot(a, b) < T(0);
+                const Quat<T> e =
+                    Quat<T>::from_xyzw(select(flip, -b.x, b.x), select(flip, -b.y, b.y),
+                                       select(flip, -b.z, b.z), select(flip, -b.w, b.w));
+                const Quat<T> sum = a + e;
+                const T n2 = fused_squared_norm(sum); // in [2, 4]
+                const T inv = inverse_sqrt(n2);
+                mx[i] = sum.x * inv, my[i] = sum.y * inv, mz[i] = sum.z * inv, mw[i] = sum.w * inv;
+                ys[i] = multiply_add(n2 * inv, T(0.5), T(-1)); // |sum|/2 − 1
+                signs[i] = select(flip, T(-1), T(1));
+            }
+            T *pox = ox + begin, *poy = oy + begin, *poz = oz + begin, *pow = ow + begin;
+            ORIENT_BATCH_INDEPENDENT
+            for (std::size_t i = 0; i < m; ++i) {
+                const T p = wp.fused(ys[i]), q = wq.fused(ys[i]);
+                if constexpr (Half == HalfArc::first) {
+                    pox[i] = multiply_add(pax[i], p, mx[i] * q);
+                    poy[i] = multiply_add(pay[i], p, my[i] * q);
+                    poz[i] = multiply_add(paz[i], p, mz[i] * q);
+                    pow[i] = multiply_add(paw[i], p, mw[i] * q);
+                } else {
+                    // e = ±b; ±1 times b is exact, so (±b)·q = b·(±q) bit for bit.
+                    const T sq = signs[i] * q;
+                    pox[i] = multiply_add(mx[i], p, pbx[i] * sq);
+                    poy[i] = multiply_add(my[i], p, pby[i] * sq);
+                    poz[i] = multiply_add(mz[i], p, pbz[i] * sq);
+                    pow[i] = multiply_add(mw[i], p, pbw[i] * sq);
+                }
+            }
+        }
     }
 };
 

@@ -94,7 +94,7 @@ interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const
             ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
         }
     } else {
-        // The nlerp with one t in float: in SIMD registers where the target has them
+        // The nlerp with one t in float: in AVX registers on AVX targets without AVX-512
         // (orient/batch/nlerp_lanes.hpp: its 1/√ by the vector square root and division).
         if constexpr (std::is_same_v<T, float> && nlerp_lanes_available &&
                       std::is_same_v<Element<T>, NlerpInteriorElement<T>>) {

@@ -383,22 +383,22 @@ struct SlerpFastKernel {
                 ys[i] = multiply_add(n2 * inv, T(0.5), T(-1)); // |sum|/2 − 1
                 signs[i] = select(flip, T(-1), T(1));
             }
-            T *pox = ox + begin, *poy = oy + begin, *poz = oz + begin, *pow = ow + begin;
+            T *rx = ox + begin, *ry = oy + begin, *rz = oz + begin, *rw = ow + begin;
             ORIENT_BATCH_INDEPENDENT
             for (std::size_t i = 0; i < m; ++i) {
                 const T p = wp.fused(ys[i]), q = wq.fused(ys[i]);
                 if constexpr (Half == HalfArc::first) {
-                    pox[i] = multiply_add(pax[i], p, mx[i] * q);
-                    poy[i] = multiply_add(pay[i], p, my[i] * q);
-                    poz[i] = multiply_add(paz[i], p, mz[i] * q);
-                    pow[i] = multiply_add(paw[i], p, mw[i] * q);
+                    rx[i] = multiply_add(pax[i], p, mx[i] * q);
+                    ry[i] = multiply_add(pay[i], p, my[i] * q);
+                    rz[i] = multiply_add(paz[i], p, mz[i] * q);
+                    rw[i] = multiply_add(paw[i], p, mw[i] * q);
                 } else {
                     // e = ±b; ±1 times b is exact, so (±b)·q = b·(±q) bit for bit.
                     const T sq = signs[i] * q;
-                    pox[i] = multiply_add(mx[i], p, pbx[i] * sq);
-                    poy[i] = multiply_add(my[i], p, pby[i] * sq);
-                    poz[i] = multiply_add(mz[i], p, pbz[i] * sq);
-                    pow[i] = multiply_add(mw[i], p, pbw[i] * sq);
+                    rx[i] = multiply_add(mx[i], p, pbx[i] * sq);
+                    ry[i] = multiply_add(my[i], p, pby[i] * sq);
+                    rz[i] = multiply_add(mz[i], p, pbz[i] * sq);
+                    rw[i] = multiply_add(mw[i], p, pbw[i] * sq);
                 }
             }
         }

@@ -343,7 +343,7 @@ struct SlerpFastKernel {
     static constexpr std::size_t stage_block = 64;
     /// Whether the kernels take components_in_stages (one t): not where the target has AVX-512,
     /// whose 16-lane loop measured as fast in L1 and slower beyond in stages (float, N = 65,536:
-    /// 63 → 74–79 µs; N = 4,000,000 float and double 5–35 % slower; docs/speed.md).
+    /// 63 → 74–79 µs; N = 4,000,000: float 7–12 %, double 4–44 % slower; docs/speed.md).
 #if defined(__AVX512F__)
     static constexpr bool in_stages = false;
 #else

@@ -192,27 +192,45 @@ ORIENT_BATCH_ALWAYS_INLINE AxisParts<T> axis_parts(T x, T y, T z, T w) {
     return p;
 }
 
-/// One element of to_axis_angle(Quat): axis v/|v| (identity: (1, 0, 0)), angle 2·atan2(|v|, w),
-/// in double for float input as the scalar computes it.
+/// to_axis_angle(Quat) of m ≤ angle_block elements given as component arrays: axis v/|v|
+/// (identity: (1, 0, 0)), angle 2·atan2(|v|, w), in double for float input as the scalar computes
+/// it. Returns whether any element is to be recomputed by the scalar conversion (its angle is then
+/// marked, mark_rejected). In two loops, the axis with |v|, w and |v|², then the angle's atan2:
+/// each loop's dependency chain is shorter than the element's (square root, division, atan2),
+/// and the processor overlaps more elements (x86-64-v3 on Zen 5, cycles per element: float 22.8
+/// → 19.4, double 25.2 → 21.6; -march=native 11.8 → 11.1 and 12.9 → 12.2). The same values as
+/// one loop.
 template<class T>
-ORIENT_BATCH_ALWAYS_INLINE bool quat_axis_angle_element(T x, T y, T z, T w, T& ax, T& ay, T& az,
-                                                        T& angle) {
+inline bool quat_axis_angle_kernel(const T* x, const T* y, const T* z, const T* w, std::size_t m,
+                                   T* ax, T* ay, T* az, T* angle) {
     using D = double;
-    const AxisParts<D> p = axis_parts(D(x), D(y), D(z), D(w));
-    // v·(1/|v|) with a division, as the scalar (then the axis is its value bit for bit).
-    const D r = D(1) / select(p.zero, D(1), p.s);
-    ax = static_cast<T>(select(p.zero, D(1), p.vx * r));
-    ay = static_cast<T>(select(p.zero, D(0), p.vy * r));
-    az = static_cast<T>(select(p.zero, D(0), p.vz * r));
-    // The scalar's atan2 for its arguments (w ≥ 0 here), vector form.
-    D half;
-    if constexpr (std::is_same_v<T, float>)
-        half = orient::detail::atan2_nonnegative_float_method<true>(p.s, p.w, p.n2, p.w * p.w);
-    else
-        half = orient::detail::atan2_nonnegative_compensated<true>(p.s, p.w, p.n2, p.w * p.w);
-    const bool rejected = quat_axis_rejected(D(x), D(y), D(z), D(w));
-    angle = mark_rejected(rejected, static_cast<T>(D(2) * half));
-    return rejected;
+    alignas(64) D s[angle_block], cw[angle_block], n2[angle_block];
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < m; ++e) {
+        const AxisParts<D> p = axis_parts(D(x[e]), D(y[e]), D(z[e]), D(w[e]));
+        // v·(1/|v|) with a division, as the scalar (then the axis is its value bit for bit).
+        const D r = D(1) / select(p.zero, D(1), p.s);
+        ax[e] = static_cast<T>(select(p.zero, D(1), p.vx * r));
+        ay[e] = static_cast<T>(select(p.zero, D(0), p.vy * r));
+        az[e] = static_cast<T>(select(p.zero, D(0), p.vz * r));
+        s[e] = p.s, cw[e] = p.w, n2[e] = p.n2;
+    }
+    int rejected = 0;
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < m; ++e) {
+        // The scalar's atan2 for its arguments (w ≥ 0 here), vector form.
+        D half;
+        if constexpr (std::is_same_v<T, float>)
+            half = orient::detail::atan2_nonnegative_float_method<true>(s[e], cw[e], n2[e],
+                                                                        cw[e] * cw[e]);
+        else
+            half = orient::detail::atan2_nonnegative_compensated<true>(s[e], cw[e], n2[e],
+                                                                       cw[e] * cw[e]);
+        const bool r = quat_axis_rejected(D(x[e]), D(y[e]), D(z[e]), D(w[e]));
+        angle[e] = mark_rejected(r, static_cast<T>(D(2) * half));
+        rejected |= int(r);
+    }
+    return rejected != 0;
 }
 
 /// One element of to_rotation_vector(Quat), in D (double for float input, as the scalar):
@@ -321,13 +339,8 @@ inline void to_axis_angle(std::type_identity_t<std::span<const Quat<T>>> q,
                             c[3][e] = pq[i].w;
                         },
                         [](Block* c, Block* o, std::size_t m) {
-                            int rejected = 0;
-                            ORIENT_BATCH_INDEPENDENT
-                            for (std::size_t e = 0; e < m; ++e)
-                                rejected |= int(detail::quat_axis_angle_element(
-                                    c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
-                                    o[3][e]));
-                            return rejected != 0;
+                            return detail::quat_axis_angle_kernel<T>(c[0], c[1], c[2], c[3], m,
+                                                                     o[0], o[1], o[2], o[3]);
                         },
                         [po](Block* o, std::size_t e, std::size_t i) {
                             po[i] = AxisAngle<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}, o[3][e]};

@@ -316,16 +316,25 @@ struct SlerpFastKernel {
             return select(first_half, p, q);
     }
 
-    ORIENT_BATCH_ALWAYS_INLINE Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const {
-        // The path's sign from dot(a, b) rounded as the scalar slerp_fast rounds it (never fused).
+    /// The far end e = ±b (the path's sign from dot(a, b) rounded as the scalar slerp_fast rounds
+    /// it, never fused), the normalised midpoint m of a and e, and y = |a + e|/2 − 1.
+    struct Midpoint {
+        bool flip;
+        Quat<T> e, m;
+        T y;
+    };
+    ORIENT_BATCH_ALWAYS_INLINE static Midpoint midpoint(const Quat<T>& a, const Quat<T>& b) {
         const bool flip = dot(a, b) < T(0);
         const Quat<T> e = Quat<T>::from_xyzw(select(flip, -b.x, b.x), select(flip, -b.y, b.y),
                                              select(flip, -b.z, b.z), select(flip, -b.w, b.w));
         const Quat<T> sum = a + e;
         const T n2 = fused_squared_norm(sum); // in [2, 4]
         const T inv = inverse_sqrt(n2);
-        const Quat<T> m = sum * inv;
-        const T y = multiply_add(n2 * inv, T(0.5), T(-1)); // |sum|/2 − 1
+        return {flip, e, sum * inv, multiply_add(n2 * inv, T(0.5), T(-1))};
+    }
+
+    ORIENT_BATCH_ALWAYS_INLINE Quat<T> operator()(const Quat<T>& a, const Quat<T>& b) const {
+        const auto [flip, e, m, y] = midpoint(a, b);
         const T p = wp.fused(y), q = wq.fused(y);
         const T px = on_half(a.x, m.x), py = on_half(a.y, m.y), pz = on_half(a.z, m.z),
                 pw = on_half(a.w, m.w);
@@ -371,17 +380,10 @@ struct SlerpFastKernel {
             for (std::size_t i = 0; i < m; ++i) {
                 const Quat<T> a = Quat<T>::from_xyzw(pax[i], pay[i], paz[i], paw[i]);
                 const Quat<T> b = Quat<T>::from_xyzw(pbx[i], pby[i], pbz[i], pbw[i]);
-                // As operator(): the path's sign from dot(a, b) rounded as the scalar one.
-                const bool flip = dot(a, b) < T(0);
-                const Quat<T> e =
-                    Quat<T>::from_xyzw(select(flip, -b.x, b.x), select(flip, -b.y, b.y),
-                                       select(flip, -b.z, b.z), select(flip, -b.w, b.w));
-                const Quat<T> sum = a + e;
-                const T n2 = fused_squared_norm(sum); // in [2, 4]
-                const T inv = inverse_sqrt(n2);
-                mx[i] = sum.x * inv, my[i] = sum.y * inv, mz[i] = sum.z * inv, mw[i] = sum.w * inv;
-                ys[i] = multiply_add(n2 * inv, T(0.5), T(-1)); // |sum|/2 − 1
-                signs[i] = select(flip, T(-1), T(1));
+                const Midpoint mid = midpoint(a, b);
+                mx[i] = mid.m.x, my[i] = mid.m.y, mz[i] = mid.m.z, mw[i] = mid.m.w;
+                ys[i] = mid.y;
+                signs[i] = select(mid.flip, T(-1), T(1));
             }
             T *rx = ox + begin, *ry = oy + begin, *rz = oz + begin, *rw = ow + begin;
             ORIENT_BATCH_INDEPENDENT

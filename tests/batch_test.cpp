@@ -15,6 +15,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -773,6 +774,48 @@ TYPED_TEST(BatchBlocksTest, MatrixElementsMoveExactlyAndStayInsideTheirMatrices)
                 }
         }
     }
+}
+
+// The square roots the Euler and axis-angle kernels take in a pass over a block
+// (orient/batch/square_root.hpp): every element correctly rounded, at every length 0 … 40 (full
+// 256-bit and 128-bit vectors and single elements) and every offset 0 … 7 into an array, and
+// nothing outside [0, m) written. The reference for float is the double square root rounded to
+// float (double has more than 2·24 + 2 bits, so that rounding is the correctly rounded float
+// root), for double std::sqrt (IEEE 754's correctly rounded root); the inputs span the exponent
+// range, with 0, −0, subnormals, the largest finite value, +∞ and NaN.
+TYPED_TEST(BatchBlocksTest, SquareRootsInPlaceAreCorrectlyRoundedAtEveryLengthAndOffset) {
+    using T = TypeParam;
+    using L = std::numeric_limits<T>;
+    std::mt19937_64 gen(29);
+    std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+    std::uniform_int_distribution<int> exponent(L::min_exponent - L::digits, L::max_exponent - 1);
+    std::vector<T> values = {T(0),     -T(0),         L::denorm_min(), L::min(),
+                             L::max(), L::infinity(), L::quiet_NaN(),  T(1),
+                             T(2),     T(4)};
+    while (values.size() < 48)
+        values.push_back(std::ldexp(T(mantissa(gen)), exponent(gen)));
+    const auto reference = [](T x) {
+        if constexpr (std::is_same_v<T, float>)
+            return static_cast<float>(std::sqrt(static_cast<double>(x)));
+        else
+            return std::sqrt(x);
+    };
+    const T guard = T(-7.25);
+    for (std::size_t m = 0; m <= 40; ++m)
+        for (std::size_t offset = 0; offset < 8; ++offset) {
+            std::vector<T> x(offset + m + 1, guard);
+            for (std::size_t e = 0; e < m; ++e)
+                x[offset + e] = values[(e + 5 * offset) % values.size()];
+            orient::batch::detail::square_roots_in_place(x.data() + offset, m);
+            for (std::size_t i = 0; i < x.size(); ++i) {
+                const bool inside = i >= offset && i < offset + m;
+                const T want =
+                    inside ? reference(values[(i - offset + 5 * offset) % values.size()]) : guard;
+                ASSERT_TRUE(orient::test::same_bits(x[i], want))
+                    << "length " << m << ", offset " << offset << ", element " << i << ": " << x[i]
+                    << " vs " << want;
+            }
+        }
 }
 
 // Built for a target without AVX2 on x86-64 (GCC, clang), the batch angle conversions run their

@@ -10,10 +10,13 @@
 //     within 0.76 ulp where the C library's are within about 0.56); for rotation vectors
 //     sin(θ/2)/θ as sin(θ/2)·(1/θ), and below the threshold of orient::detail::sinc the
 //     scalar's series.
-//   - every |v| (θ = |r|, |v| of q): 1/|v| by the batch inverse square root and |v| from it by
-//     one Newton step with an exactly formed residual (std::sqrt's value but within a minute
-//     fraction of an ulp of a midpoint; a large θ's cosine would magnify a last-bit difference).
-//   - to_axis_angle: float computed in double and rounded once, as the scalar; axis v·(1/|v|)
+//   - θ = |r| and to_rotation_vector's |v|: 1/|v| by the batch inverse square root and |v| from
+//     it by one Newton step with an exactly formed residual (std::sqrt's value but within a
+//     minute fraction of an ulp of a midpoint; a large θ's cosine would magnify a last-bit
+//     difference).
+//   - to_axis_angle: float computed in double and rounded once, as the scalar; |v| by a pass of
+//     square roots over the block (orient/batch/square_root.hpp: on x86 the vector square root
+//     instruction, std::sqrt's value), axis v·(1/|v|)
 //     and the angle by the scalar's own branch-free atan2 of |v| and |w|
 //     (atan2_nonnegative_float_method, atan2_nonnegative_compensated of
 //     orient/detail/atan2.hpp, in their vector forms): with std::sqrt's |v|, the scalar's values
@@ -39,6 +42,7 @@
 #include "loop.hpp"
 #include "select.hpp"
 #include "soa.hpp"
+#include "square_root.hpp"
 #include "vector_target.hpp"
 
 #include <algorithm>
@@ -195,11 +199,14 @@ ORIENT_BATCH_ALWAYS_INLINE AxisParts<T> axis_parts(T x, T y, T z, T w) {
 /// to_axis_angle(Quat) of m ≤ angle_block elements given as component arrays: axis v/|v|
 /// (identity: (1, 0, 0)), angle 2·atan2(|v|, w), in double for float input as the scalar computes
 /// it. Returns whether any element is to be recomputed by the scalar conversion (its angle is then
-/// marked, mark_rejected). In two loops, the axis with |v|, w and |v|², then the angle's atan2:
-/// each loop's dependency chain is shorter than the element's (square root, division, atan2),
-/// and the processor overlaps more elements (x86-64-v3 on Zen 5, cycles per element: float 22.8
-/// → 19.4, double 25.2 → 21.6; -march=native 11.8 → 11.1 and 12.9 → 12.2). The same values as
-/// one loop.
+/// marked, mark_rejected). In loops over the block, each with a shorter dependency chain than the
+/// element's, so that the processor overlaps more elements: q made canonical with |v|² and w;
+/// |v| by square_roots_in_place (on x86 the vector square root instruction, std::sqrt's value:
+/// the scalar's |v| exactly); the axis v·(1/|v|); the angle's atan2. Measured (Zen 5, cycles per
+/// element from N = 64 to 256, array of structures, in-process minima): x86-64-v3 float 22.8 →
+/// 19.4 in two loops with the batch inverse square root (05746cd), → 16.5 so; double 25.2 →
+/// 21.6 → 17.4; -march=native 11.8 → 11.1 → 10.6 and 12.9 → 12.2 → 11.6. The same values
+/// throughout.
 template<class T>
 inline bool quat_axis_angle_kernel(const T* x, const T* y, const T* z, const T* w, std::size_t m,
                                    T* ax, T* ay, T* az, T* angle) {
@@ -207,13 +214,21 @@ inline bool quat_axis_angle_kernel(const T* x, const T* y, const T* z, const T* 
     alignas(64) D s[angle_block], cw[angle_block], n2[angle_block];
     ORIENT_BATCH_INDEPENDENT
     for (std::size_t e = 0; e < m; ++e) {
-        const AxisParts<D> p = axis_parts(D(x[e]), D(y[e]), D(z[e]), D(w[e]));
+        const D sg = canonical_sign(D(w[e]));
+        const D vx = D(x[e]) * sg, vy = D(y[e]) * sg, vz = D(z[e]) * sg;
+        n2[e] = vx * vx + vy * vy + vz * vz;
+        s[e] = n2[e], cw[e] = D(w[e]) * sg;
+    }
+    square_roots_in_place(s, m); // |v| (0 for v = 0)
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < m; ++e) {
+        const D sg = canonical_sign(D(w[e]));
+        const bool zero = (x[e] == T(0)) & (y[e] == T(0)) & (z[e] == T(0));
         // v·(1/|v|) with a division, as the scalar (then the axis is its value bit for bit).
-        const D r = D(1) / select(p.zero, D(1), p.s);
-        ax[e] = static_cast<T>(select(p.zero, D(1), p.vx * r));
-        ay[e] = static_cast<T>(select(p.zero, D(0), p.vy * r));
-        az[e] = static_cast<T>(select(p.zero, D(0), p.vz * r));
-        s[e] = p.s, cw[e] = p.w, n2[e] = p.n2;
+        const D r = D(1) / select(zero, D(1), s[e]);
+        ax[e] = static_cast<T>(select(zero, D(1), D(x[e]) * sg * r));
+        ay[e] = static_cast<T>(select(zero, D(0), D(y[e]) * sg * r));
+        az[e] = static_cast<T>(select(zero, D(0), D(z[e]) * sg * r));
     }
     int rejected = 0;
     ORIENT_BATCH_INDEPENDENT

@@ -11,8 +11,9 @@
 //   atan2, orient/detail/atan2.hpp; per block of 64 elements a loop forming the atan2 arguments,
 //   then loops evaluating them: shorter dependency chains, more elements in flight) computing the
 //   core's Bernardes–Viollet formulas: the outer angles from the same atan2 arguments as the scalar
-//   to_euler, the middle angle from √(|a+ib|²·|c+id|²) (one square root, by the batch inverse
-//   square root) instead of the two norms, and the lock test on the squared norms (|c+id|² ≤
+//   to_euler, the middle angle from √(|a+ib|²·|c+id|²) (one square root, in a pass over the
+//   block: the vector square root instruction on x86, orient/batch/square_root.hpp) instead of
+//   the two norms, and the lock test on the squared norms (|c+id|² ≤
 //   k²·|a+ib|²). So an element equals the scalar to_euler within a few ulps (tests/batch_test.cpp
 //   measures it), except within rounding of the lock threshold, where the two may decide the lock
 //   differently (both results are then the same rotation within the lock tolerance). Its atan2 is
@@ -43,10 +44,10 @@
 #include "../detail/atan2.hpp"
 #include "../detail/sincos.hpp"
 #include "axis_angle.hpp"
-#include "inverse_sqrt.hpp"
 #include "loop.hpp"
 #include "select.hpp"
 #include "soa.hpp"
+#include "square_root.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -128,20 +129,6 @@ inline Quat<T> quat_of(const T& e0, const T& e1, const T& e2, Axis a0, Axis a1, 
     return canonical(orient::detail::three_axis_quat(e0, e1, e2, a0, a1, a2, intrinsic));
 }
 
-/// √x for x ≥ 0 (NaN for NaN), without a branch or a library call: x·(1/√x) with the batch
-/// inverse square root (within about 1 ulp), x scaled by 2^2m first when it is below 2^−2m
-/// (m = 50 in float, 500 in double: inverse_sqrt wants a normal argument). √0 = 0.
-template<class T>
-ORIENT_BATCH_ALWAYS_INLINE T sqrt_nonnegative(T x) {
-    constexpr bool is_float = std::is_same_v<T, float>;
-    constexpr T tiny = is_float ? T(0x1p-100) : T(0x1p-1000);
-    constexpr T up = is_float ? T(0x1p+100) : T(0x1p+1000);
-    constexpr T down = is_float ? T(0x1p-50) : T(0x1p-500);
-    const bool small = x < tiny;
-    const T xs = select(small, x * up, x);
-    return xs * inverse_sqrt(xs) * select(small, down, T(1));
-}
-
 /// The squared-norm range of q in which the vectorised Euler kernel is exact to rounding: every
 /// square and product it forms (up to |q|⁴) stays finite, and normal wherever it matters.
 template<class T>
@@ -187,8 +174,10 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_element_rejected(T A, T C) {
 /// the middle angle is atan2(ym, xm), the outer angles t0 = atan2(y0, x0) and t2 = atan2(y2, x2)
 /// (flip applied to y2: atan2(−y, x) = −atan2(y, x) for orient's atan2, apart from the sign of
 /// ±π, which euler_angles makes π), t2 the first angle of intrinsic sequences and t0 the third,
-/// the other way round for extrinsic ones. Returns euler_element_rejected (then the element is
-/// to be recomputed).
+/// the other way round for extrinsic ones. The middle angle's square root is left to the caller
+/// (a pass of square_roots_in_place over the block): xm (Tait–Bryan) or ym (proper Euler) comes
+/// back as the square of its value. Returns euler_element_rejected (then the element is to be
+/// recomputed).
 template<class T, bool Tait, bool Intrinsic>
 ORIENT_BATCH_ALWAYS_INLINE bool euler_arguments(T qi, T qj, T qk, T w, T k2, T flip, T& ym, T& xm,
                                                 T& y0, T& x0, T& y2, T& x2) {
@@ -198,14 +187,14 @@ ORIENT_BATCH_ALWAYS_INLINE bool euler_arguments(T qi, T qj, T qk, T w, T k2, T f
     const bool low = C <= k2 * A;
     const bool high = !low & (A <= k2 * C);
     const bool locked = low | high;
-    // √(A·C) = |a+ib|·|c+id| (A·C ≤ 2^122 in float, 2^1002 in double within the range).
-    const T root = sqrt_nonnegative(A * C);
     // Middle angle: proper t2 = 2·atan2(|cd|, |ab|) = atan2(2|ab||cd|, A − C) (in [0, π]);
-    // Tait–Bryan m = atan2(2(w q_j − q_i q_k), |ab||cd|) as the scalar euler_middle.
+    // Tait–Bryan m = atan2(2(w q_j − q_i q_k), |ab||cd|) as the scalar euler_middle; |ab||cd| =
+    // √(A·C), here its square (A·C ≤ 2^122 in float, 2^1002 in double within the range), and
+    // 2|ab||cd| as √(4·A·C) (the factor 4 is exact, so the root is exactly twice √(A·C)).
     if constexpr (Tait)
-        ym = T(2) * (w * qj - qi * qk), xm = root;
+        ym = T(2) * (w * qj - qi * qk), xm = A * C;
     else
-        ym = T(2) * root, xm = A - C;
+        ym = T(4) * (A * C), xm = A - C;
     // The outer angles from the scalar to_euler's atan2 arguments, chosen per element: at low lock
     // the determined slot takes t1 + t3 = arg((a + ib)²), at high lock t3 − t1 = arg((c + id)²)
     // (extrinsic: its negative, −atan2(y, x) = atan2(−y, x)), and the other slot atan2(0, 1) = 0.
@@ -313,6 +302,10 @@ inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std
             rejected |=
                 int(euler_arguments<T, Tait, Intrinsic>(bi[e], bj[e], bk[e] * eps, bw[e], k2, flip,
                                                         ym[e], xm[e], y0[e], x0[e], y2[e], x2[e]));
+        // The middle angle's √(A·C) (or √(4·A·C)), in a pass of its own: on x86 the vector
+        // square root instruction, which runs in the divider beside the other loops' arithmetic
+        // (orient/batch/square_root.hpp: ZYX float, AVX2, 10.7 → 9.7 cycles per element).
+        square_roots_in_place(Tait ? xm : ym, m);
         // Intrinsic: t2 is the first angle, t0 the third; extrinsic the other way round.
         euler_angles<T, Tait>(ym, xm, y0, x0, y2, x2, m, o1 + begin, (Intrinsic ? o2 : o0) + begin,
                               (Intrinsic ? o0 : o2) + begin);

@@ -10,13 +10,10 @@
 //     within 0.76 ulp where the C library's are within about 0.56); for rotation vectors
 //     sin(θ/2)/θ as sin(θ/2)·(1/θ), and below the threshold of orient::detail::sinc the
 //     scalar's series.
-//   - θ = |r| and to_rotation_vector's |v|: 1/|v| by the batch inverse square root and |v| from
-//     it by one Newton step with an exactly formed residual (std::sqrt's value but within a
-//     minute fraction of an ulp of a midpoint; a large θ's cosine would magnify a last-bit
-//     difference).
-//   - to_axis_angle: float computed in double and rounded once, as the scalar; |v| by a pass of
-//     square roots over the block (orient/batch/square_root.hpp: on x86 the vector square root
-//     instruction, std::sqrt's value), axis v·(1/|v|)
+//   - every |v| (θ = |r|, |v| of q): by a pass of square roots over the block
+//     (orient/batch/square_root.hpp: on x86 the vector square root instruction), std::sqrt's
+//     value, as the scalar's (a large θ's cosine would magnify a last-bit difference).
+//   - to_axis_angle: float computed in double and rounded once, as the scalar; axis v·(1/|v|)
 //     and the angle by the scalar's own branch-free atan2 of |v| and |w|
 //     (atan2_nonnegative_float_method, atan2_nonnegative_compensated of
 //     orient/detail/atan2.hpp, in their vector forms): with std::sqrt's |v|, the scalar's values
@@ -38,7 +35,6 @@
 #include "../convert/axis_angle.hpp"
 #include "../detail/atan2.hpp"
 #include "../detail/sincos.hpp"
-#include "inverse_sqrt.hpp"
 #include "loop.hpp"
 #include "select.hpp"
 #include "soa.hpp"
@@ -104,20 +100,6 @@ ORIENT_BATCH_ALWAYS_INLINE bool squares_safe(T n2) {
     return (n2 >= lo) & (n2 <= hi);
 }
 
-/// √n2 for n2 within the safe squares (0 for n2 = 0), from inv = inverse_sqrt(n2) (about 1 ulp):
-/// s = n2·inv corrected once by Newton's step with the residual n2 − s² formed exactly (s split
-/// into halves whose products are exact), which leaves it correctly rounded but within a
-/// minute fraction of an ulp of a midpoint, i.e. std::sqrt's value in practice. The scalar
-/// conversions take θ = |r| from std::sqrt, and a large θ's cosine magnifies its last bit.
-template<class T>
-ORIENT_BATCH_ALWAYS_INLINE T norm_from_squares(T n2, T inv) {
-    constexpr int half_bits = std::is_same_v<T, float> ? 12 : 27;
-    const T s = n2 * inv;
-    const T s_h = orient::detail::clear_low_bits(s, half_bits), s_l = s - s_h;
-    const T residual = ((n2 - s_h * s_h) - T(2) * (s_h * s_l)) - s_l * s_l;
-    return s + residual * (T(0.5) * inv);
-}
-
 /// Whether the axis/angle kernel leaves the element to the scalar pass, from the half-angle h and
 /// the w it wrote.
 template<class T>
@@ -148,14 +130,14 @@ ORIENT_BATCH_ALWAYS_INLINE bool rotation_vector_quat_rejected(T vx, T vy, T vz, 
     return (!safe & !zero) | (!reduces) | (w == T(0));
 }
 
-/// One element of to_quat(RotationVector): (r·sin(θ/2)/θ, cos(θ/2)), θ = |r|, w ≥ 0; below
-/// `threshold` (orient::detail::sinc's) sin(h)/h by the scalar's series.
+/// One element of to_quat(RotationVector): (r·sin(θ/2)/θ, cos(θ/2)), w ≥ 0, from r, n2 = |r|² and
+/// θ = √n2 (square_roots_in_place); below `threshold` (orient::detail::sinc's) sin(h)/h by the
+/// scalar's series.
 template<class T>
-ORIENT_BATCH_ALWAYS_INLINE bool rotation_vector_quat_element(T vx, T vy, T vz, T threshold, T& x,
-                                                             T& y, T& z, T& w) {
-    const T n2 = vx * vx + vy * vy + vz * vz;
-    const T inv = inverse_sqrt(select(squares_safe(n2), n2, T(1))); // 1/θ (zero r: 1, θ = 0)
-    const T theta = norm_from_squares(n2, inv), h = theta / T(2);
+ORIENT_BATCH_ALWAYS_INLINE bool rotation_vector_quat_element(T vx, T vy, T vz, T n2, T theta,
+                                                             T threshold, T& x, T& y, T& z, T& w) {
+    const T inv = T(1) / select(theta == T(0), T(1), theta); // 1/θ (zero r: 1, θ = 0)
+    const T h = theta / T(2);
     const auto sc = orient::detail::sincos<T, true>(h);
     const T h2 = h * h;
     const T series = T(1) - h2 / T(6) * (T(1) - h2 / T(20));
@@ -167,6 +149,26 @@ ORIENT_BATCH_ALWAYS_INLINE bool rotation_vector_quat_element(T vx, T vy, T vz, T
     return rejected;
 }
 
+/// to_quat(RotationVector) of m ≤ angle_block elements given as component arrays, into four
+/// component arrays: |r|², then θ = |r| by square_roots_in_place (on x86 the vector square root
+/// instruction, std::sqrt's value, as the scalar's θ), then the elements. Returns whether any
+/// element is to be recomputed by the scalar conversion (its w is then marked).
+template<class T>
+inline bool rotation_vector_quat_kernel(const T* vx, const T* vy, const T* vz, std::size_t m,
+                                        T threshold, T* x, T* y, T* z, T* w) {
+    alignas(64) T n2[angle_block], theta[angle_block];
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < m; ++e)
+        n2[e] = vx[e] * vx[e] + vy[e] * vy[e] + vz[e] * vz[e], theta[e] = n2[e];
+    square_roots_in_place(theta, m);
+    int rejected = 0;
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < m; ++e)
+        rejected |= int(rotation_vector_quat_element(vx[e], vy[e], vz[e], n2[e], theta[e],
+                                                     threshold, x[e], y[e], z[e], w[e]));
+    return rejected != 0;
+}
+
 /// Whether the quaternion → axis/angle (rotation vector) kernel leaves the element to the scalar
 /// pass: |q|² outside the safe squares, |v|² too (v not zero), or w = 0.
 template<class T>
@@ -175,25 +177,6 @@ ORIENT_BATCH_ALWAYS_INLINE bool quat_axis_rejected(T x, T y, T z, T w) {
     const bool zero = (x == T(0)) & (y == T(0)) & (z == T(0));
     const bool safe_q = squares_safe(n2v + w * w), safe_v = squares_safe(n2v);
     return (!safe_q) | (!safe_v & !zero) | (w == T(0));
-}
-
-/// The parts both quaternion → axis kernels share: q made canonical (w ≥ 0), |v| and 1/|v|
-/// (zero v: 0 and 1).
-template<class T>
-struct AxisParts {
-    T vx, vy, vz, w, n2, s, inv; // n2 = |v|²
-    bool zero;
-};
-template<class T>
-ORIENT_BATCH_ALWAYS_INLINE AxisParts<T> axis_parts(T x, T y, T z, T w) {
-    const T sg = canonical_sign(w);
-    AxisParts<T> p;
-    p.vx = x * sg, p.vy = y * sg, p.vz = z * sg, p.w = w * sg;
-    p.n2 = p.vx * p.vx + p.vy * p.vy + p.vz * p.vz;
-    p.zero = (x == T(0)) & (y == T(0)) & (z == T(0));
-    p.inv = inverse_sqrt(select(squares_safe(p.n2), p.n2, T(1)));
-    p.s = norm_from_squares(p.n2, p.inv);
-    return p;
 }
 
 /// to_axis_angle(Quat) of m ≤ angle_block elements given as component arrays: axis v/|v|
@@ -248,18 +231,38 @@ inline bool quat_axis_angle_kernel(const T* x, const T* y, const T* z, const T* 
     return rejected != 0;
 }
 
-/// One element of to_rotation_vector(Quat), in D (double for float input, as the scalar):
-/// v·2·atan2(|v|, w)/|v| (identity: 0).
-template<class T, class D>
-ORIENT_BATCH_ALWAYS_INLINE bool quat_rotation_vector_element(T x, T y, T z, T w, T& rx, T& ry,
-                                                             T& rz) {
-    const AxisParts<D> p = axis_parts(D(x), D(y), D(z), D(w));
-    const D f =
-        select(p.zero, D(0), D(2) * orient::detail::atan2_compensated<D, true>(p.s, p.w) * p.inv);
-    const bool rejected = quat_axis_rejected(D(x), D(y), D(z), D(w));
-    rx = static_cast<T>(mark_rejected(rejected, p.vx * f));
-    ry = static_cast<T>(p.vy * f), rz = static_cast<T>(p.vz * f);
-    return rejected;
+/// to_rotation_vector(Quat) of m ≤ angle_block elements given as component arrays, in double for
+/// float input as the scalar: v·2·atan2(|v|, w)/|v| (identity: 0), q made canonical (w ≥ 0). In
+/// loops over the block: q made canonical with |v|²; |v| by square_roots_in_place (on x86 the
+/// vector square root instruction, std::sqrt's value, as the scalar's); the vectors. Returns
+/// whether any element is to be recomputed by the scalar conversion (its x is then marked).
+template<class T>
+inline bool quat_rotation_vector_kernel(const T* x, const T* y, const T* z, const T* w,
+                                        std::size_t m, T* rx, T* ry, T* rz) {
+    using D = double;
+    alignas(64) D s[angle_block];
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < m; ++e) {
+        const D sg = canonical_sign(D(w[e]));
+        const D vx = D(x[e]) * sg, vy = D(y[e]) * sg, vz = D(z[e]) * sg;
+        s[e] = vx * vx + vy * vy + vz * vz;
+    }
+    square_roots_in_place(s, m); // |v| (0 for v = 0)
+    int rejected = 0;
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t e = 0; e < m; ++e) {
+        const D sg = canonical_sign(D(w[e]));
+        const D vx = D(x[e]) * sg, vy = D(y[e]) * sg, vz = D(z[e]) * sg, cw = D(w[e]) * sg;
+        const bool zero = (x[e] == T(0)) & (y[e] == T(0)) & (z[e] == T(0));
+        const D inv = D(1) / select(zero, D(1), s[e]);
+        const D f =
+            select(zero, D(0), D(2) * orient::detail::atan2_compensated<D, true>(s[e], cw) * inv);
+        const bool r = quat_axis_rejected(D(x[e]), D(y[e]), D(z[e]), D(w[e]));
+        rx[e] = static_cast<T>(mark_rejected(r, vx * f));
+        ry[e] = static_cast<T>(vy * f), rz[e] = static_cast<T>(vz * f);
+        rejected |= int(r);
+    }
+    return rejected != 0;
 }
 
 /// The block loop of the AoS calls: for each block of up to angle_block elements in [begin, end),
@@ -394,13 +397,8 @@ inline void to_quat(std::type_identity_t<std::span<const RotationVector<T>>> rv,
                             c[0][e] = pr[i].v.x, c[1][e] = pr[i].v.y, c[2][e] = pr[i].v.z;
                         },
                         [threshold](Block* c, Block* o, std::size_t m) {
-                            int rejected = 0;
-                            ORIENT_BATCH_INDEPENDENT
-                            for (std::size_t e = 0; e < m; ++e)
-                                rejected |= int(detail::rotation_vector_quat_element(
-                                    c[0][e], c[1][e], c[2][e], threshold, o[0][e], o[1][e], o[2][e],
-                                    o[3][e]));
-                            return rejected != 0;
+                            return detail::rotation_vector_quat_kernel<T>(
+                                c[0], c[1], c[2], m, threshold, o[0], o[1], o[2], o[3]);
                         },
                         [po](Block* o, std::size_t e, std::size_t i) {
                             po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);
@@ -441,12 +439,8 @@ inline void to_rotation_vector(std::type_identity_t<std::span<const Quat<T>>> q,
                             c[3][e] = pq[i].w;
                         },
                         [](Block* c, Block* o, std::size_t m) {
-                            int rejected = 0;
-                            ORIENT_BATCH_INDEPENDENT
-                            for (std::size_t e = 0; e < m; ++e)
-                                rejected |= int(detail::quat_rotation_vector_element<T, double>(
-                                    c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e]));
-                            return rejected != 0;
+                            return detail::quat_rotation_vector_kernel<T>(c[0], c[1], c[2], c[3], m,
+                                                                          o[0], o[1], o[2]);
                         },
                         [po](Block* o, std::size_t e, std::size_t i) {
                             po[i] = RotationVector<T>{Vec3<T>{o[0][e], o[1][e], o[2][e]}};

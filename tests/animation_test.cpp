@@ -5,6 +5,7 @@
 
 #include <orient/animation.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -493,6 +494,50 @@ TEST(PathAnimation, VerticalClimbYawPitch) {
                       0.05)
                 << i;
         }
+    }
+}
+
+// A `once` play takes its clip time by detail::once_offset, without playback_offset's checks of
+// the duration and rate (made at construction): the clip's start plus |rate|·t held in [0, D]
+// (from the end for a negative rate), worked here by hand, bit for bit, as playback_offset
+// gives it, for every rate sign and size and times before, inside, at the ends of and after the
+// play (±0 and the smallest subnormals too); and invalid_input for a non-finite time and for a
+// rate·time that overflows.
+TEST(PathAnimation, OncePlayClipTimeIsTheStartPlusThePlaybackOffset) {
+    const CatmullRomCurve<double> c = wiggly_curve();
+    const std::size_t n = c.points().size();
+    for (const double start : {0.0, 2.5}) {
+        std::vector<double> times;
+        for (std::size_t k = 0; k < n; ++k)
+            times.push_back(start + 0.1 * double(k * k) + 1.3 * double(k));
+        const double D = times.back() - times.front();
+        for (const double rate : {1.0, 0.5, 2.5, 1.0 / 3.0, -1.0, -3.0, 0.0}) {
+            PathAnimationOptions<double> o;
+            o.playback = {PlayMode::once, rate, Easing::linear};
+            const PathAnimation<double> anim(c, PathTiming<double>::key_times(times),
+                                             PathOrientation<double>::follow_path({0, 1, 0}), o);
+            const double end = rate == 0.0 ? 1.0 : D / std::abs(rate);
+            for (const double t :
+                 {-5.0, -1e-300, -0.0, 0.0, 4.9e-324, 1e-300, 0.3, 1.0, 0.5 * end,
+                  std::nextafter(end, 0.0), end, std::nextafter(end, 1e9), 2 * end, 1e6}) {
+                // By hand: c = |rate|·t held in [0, D], from the end for a negative rate.
+                const double held = std::clamp(std::abs(rate) * t, 0.0, D);
+                const double tau = std::min(start + (rate < 0 ? D - held : held), start + D);
+                EXPECT_EQ(start + playback_offset(o.playback, D, t).value, tau);
+                EXPECT_EQ(anim.sample(t).clip_time, tau) << "rate " << rate << ", t " << t;
+                EXPECT_EQ(anim.placement(t).clip_time, tau) << "rate " << rate << ", t " << t;
+            }
+            for (const double t : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+                EXPECT_THROW(anim.sample(t), invalid_input) << t;
+                EXPECT_THROW(anim.placement(t), invalid_input) << t;
+            }
+        }
+        PathAnimationOptions<double> huge;
+        huge.playback.rate = 1e300;
+        const PathAnimation<double> anim(c, PathTiming<double>::key_times(times),
+                                         PathOrientation<double>::follow_path({0, 1, 0}), huge);
+        EXPECT_THROW(anim.placement(1e10), invalid_input);
+        EXPECT_THROW(playback_offset(huge.playback, D, 1e10), invalid_input);
     }
 }
 

@@ -8,15 +8,6 @@
 
 #include <ostream>
 
-/// ORIENT_COLD marks the rare path of a function (huge, tiny, degenerate or invalid input, a
-/// throw): kept out of line and laid out away from the common code (GCC, clang), so that the
-/// common path stays small enough to be inlined into the caller's loop.
-#if defined(__GNUC__) || defined(__clang__)
-#define ORIENT_COLD [[gnu::cold, gnu::noinline]]
-#else
-#define ORIENT_COLD
-#endif
-
 namespace orient {
 
 template<Scalar T>

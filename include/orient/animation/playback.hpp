@@ -67,28 +67,58 @@ struct Playback {
 };
 
 namespace detail {
+/// The errors of playback_offset, out of line (ORIENT_COLD) so that the checks stay small enough
+/// to be inlined into a sampling loop.
+template<Scalar T>
+[[noreturn]] ORIENT_COLD void throw_played_overflow(const T& t, const T& rate) {
+    throw invalid_input(orient::detail::describe("playback: rate ", rate, " × time ", t,
+                                                 " overflows the clip time"));
+}
+template<Scalar T>
+[[noreturn]] ORIENT_COLD void throw_time_not_finite(const T& t) {
+    throw invalid_input(orient::detail::describe("playback: time t = ", t, " is not finite"));
+}
+template<Scalar T>
+[[noreturn]] ORIENT_COLD void throw_bad_duration(const T& duration) {
+    throw invalid_input(
+        orient::detail::describe("playback: duration = ", duration, " must be finite and > 0"));
+}
+template<Scalar T>
+[[noreturn]] ORIENT_COLD void throw_rate_not_finite(const T& rate) {
+    throw invalid_input(orient::detail::describe("playback: rate = ", rate, " is not finite"));
+}
+
 /// The clip time played, c = |rate|·t, refused when it overflows (a huge rate times a huge
 /// time): its place in the pass would be NaN.
 template<Scalar T>
 inline T checked_played(const T& speed, const T& t, const T& rate) {
     const T c = speed * t;
-    if (!is_finite(c))
-        throw invalid_input(orient::detail::describe("playback: rate ", rate, " × time ", t,
-                                                     " overflows the clip time"));
+    if (!is_finite(c)) throw_played_overflow(t, rate);
     return c;
 }
 
 /// playback_offset's checks (its comment).
 template<Scalar T>
 inline void check_playback(const Playback<T>& playback, const T& duration, const T& t) {
-    if (!is_finite(duration) || !(duration > T(0)))
-        throw invalid_input(
-            orient::detail::describe("playback: duration = ", duration, " must be finite and > 0"));
-    if (!is_finite(t))
-        throw invalid_input(orient::detail::describe("playback: time t = ", t, " is not finite"));
-    if (!is_finite(playback.rate))
-        throw invalid_input(
-            orient::detail::describe("playback: rate = ", playback.rate, " is not finite"));
+    if (!is_finite(duration) || !(duration > T(0))) throw_bad_duration(duration);
+    if (!is_finite(t)) throw_time_not_finite(t);
+    if (!is_finite(playback.rate)) throw_rate_not_finite(playback.rate);
+}
+
+/// playback_offset for PlayMode::once, for a duration and rate that passed check_playback and a
+/// finite t: c = |rate|·t held at 0 and D outside [0, D] (rate 0 there), played backwards for a
+/// negative rate. Throws invalid_input when rate·t overflows. For callers that checked the
+/// playback once (PathAnimation, at construction), so that a sample pays for none of it again.
+template<Scalar T>
+inline ValueRate<T> once_offset(const T& rate, const T& duration, const T& t) {
+    using std::abs;
+    const T speed = abs(rate);
+    const T c = checked_played(speed, t, rate);
+    const ValueRate<T> f = c < T(0)       ? ValueRate<T>{T(0), T(0)}
+                           : c > duration ? ValueRate<T>{duration, T(0)}
+                                          : ValueRate<T>{c, speed};
+    if (rate < T(0)) return {duration - f.value, -f.rate};
+    return f;
 }
 } // namespace detail
 
@@ -103,18 +133,13 @@ inline ValueRate<T> playback_offset(const Playback<T>& playback, const T& durati
     using std::abs;
     using std::floor;
     detail::check_playback(playback, duration, t);
+    if (playback.mode == PlayMode::once) return detail::once_offset(playback.rate, duration, t);
     const T& d = duration;
     const T speed = abs(playback.rate);
     const T c = detail::checked_played(speed, t, playback.rate);
     ValueRate<T> f{T(0), speed};
     switch (playback.mode) {
-    case PlayMode::once:
-        if (c < T(0))
-            f = {T(0), T(0)};
-        else if (c > d)
-            f = {d, T(0)};
-        else
-            f = {c, speed};
+    case PlayMode::once: // above
         break;
     case PlayMode::loop:
         // Within the first pass ⌊c/D⌋ = 0 and o = c exactly.

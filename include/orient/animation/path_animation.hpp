@@ -254,11 +254,13 @@ public:
             // The duration and the rate were checked at construction: a `once` play (the
             // default) takes its offset without checking them again, inline (sorted placements
             // of a 100-point path: 28.5 → 25.1–25.8 ns, float), the same value as playback_offset.
-            if (options_.playback.mode == PlayMode::once && !is_finite(t))
-                detail::throw_time_not_finite(t);
-            const ValueRate<T> o = options_.playback.mode == PlayMode::once
-                                       ? detail::once_offset(options_.playback.rate, duration_, t)
-                                       : playback_offset(options_.playback, duration_, t);
+            ValueRate<T> o;
+            if (options_.playback.mode == PlayMode::once) {
+                if (!is_finite(t)) detail::throw_time_not_finite(t);
+                o = detail::once_offset(options_.playback.rate, duration_, t);
+            } else {
+                o = playback_offset(options_.playback, duration_, t);
+            }
             T tau = start_ + o.value;
             if (tau > clip_end()) tau = clip_end();
             return {tau, o.rate};

@@ -13,14 +13,14 @@
 //   core's Bernardes–Viollet formulas: the outer angles from the same atan2 arguments as the scalar
 //   to_euler, the middle angle from √(|a+ib|²·|c+id|²) (one square root, in a pass over the
 //   block: the vector square root instruction on x86, orient/batch/square_root.hpp) instead of
-//   the two norms, and the lock test on the squared norms (|c+id|² ≤
-//   k²·|a+ib|²). So an element equals the scalar to_euler within a few ulps (tests/batch_test.cpp
-//   measures it), except within rounding of the lock threshold, where the two may decide the lock
-//   differently (both results are then the same rotation within the lock tolerance). Its atan2 is
-//   the scalar path's for double (atan2_compensated, 0.53 ulp) and atan2_float_two_point for float
-//   (in float, within 0.85 ulp, where the scalar path's evaluates in double and rounds once: 0.5
-//   ulp). Quaternions whose squared norm lies outside [2^−500, 2^500] (double) or [2^−60, 2^60]
-//   (float), or that are not finite, are recomputed by the scalar to_euler after the vector loops.
+//   the two norms, and the lock test on the squared norms (|c+id|² ≤ k²·|a+ib|²). So an element
+//   equals the scalar to_euler within a few ulps (tests/batch_test.cpp measures it), except within
+//   rounding of the lock threshold, where the two may decide the lock differently (both results are
+//   then the same rotation within the lock tolerance). Its atan2 is the scalar path's for double
+//   (atan2_compensated, 0.53 ulp) and atan2_float_two_point for float (in float, within 0.85 ulp,
+//   where the scalar path's evaluates in double and rounds once: 0.5 ulp). Quaternions whose
+//   squared norm lies outside [2^−500, 2^500] (double) or [2^−60, 2^60] (float), or that are not
+//   finite, are recomputed by the scalar to_euler after the vector loops.
 // - to_quat, float and double: a vectorised kernel (no branch in its loop) computing the scalar
 //   to_quat's product (orient::detail::axis_rotation_product: the same products and sums in the
 //   same order) from the half-angles' sin and cos by orient's branch-free sincos

@@ -48,15 +48,16 @@ using orient::Quat;
 namespace batch = orient::batch;
 namespace seq = orient::seq;
 
-/// The chunk edges detail::run documents: threads = min(policy threads, max(1, n / minimum)),
-/// chunks of ⌈⌈n / threads⌉ / 64⌉ · 64 elements, the last one shorter; one chunk [0, n) when
-/// that leaves one (n = 0 included).
+/// The chunk edges detail::run documents: threads = min(policy threads, max(1, n / minimum));
+/// for threads > 1, chunks of ⌈⌈n / (8 · threads)⌉ / 64⌉ · 64 elements, the last one shorter; one
+/// chunk [0, n) when that leaves one (n = 0 included).
 std::vector<std::pair<std::size_t, std::size_t>> expected_chunks(std::size_t n, std::size_t threads,
                                                                  std::size_t minimum) {
     threads = std::min(threads, std::max<std::size_t>(1, n / minimum));
-    const std::size_t chunk = (n + threads - 1) / threads;
-    const std::size_t aligned = (chunk + 63) / 64 * 64;
-    if (threads <= 1 || aligned >= n) return {{0, n}};
+    if (threads <= 1) return {{0, n}};
+    const std::size_t pieces = 8 * threads;
+    const std::size_t aligned = ((n + pieces - 1) / pieces + 63) / 64 * 64;
+    if (aligned >= n) return {{0, n}};
     std::vector<std::pair<std::size_t, std::size_t>> edges;
     for (std::size_t b = 0; b < n; b += aligned)
         edges.emplace_back(b, std::min(n, b + aligned));
@@ -131,7 +132,7 @@ TEST(BatchParallel, ChunkEdgesAreTheDocumentedOnesAndChunkZeroRunsOnTheCaller) {
         EXPECT_EQ(r.edges, expected);
         for (std::size_t i = 0; i + 1 < r.edges.size(); ++i)
             EXPECT_EQ(r.edges[i].second % 64, 0u);
-        EXPECT_LE(r.edges.size(), std::max<std::size_t>(1, c.threads));
+        EXPECT_LE(r.edges.size(), 8 * std::max<std::size_t>(1, c.threads));
         // Chunk 0 on the calling thread (recorded once, by the chunk that begins at 0).
         int caller_chunks = 0;
         for (const int s : r.serials)
@@ -170,6 +171,39 @@ TEST(BatchParallel, WorkersRunChunksWhileTheCallerRunsItsOwn) {
         });
         ASSERT_FALSE(timed_out.load());
         EXPECT_NE(second_serial.load(), thread_serial());
+    }
+}
+
+// The chunks are taken in turn, not dealt out: while the worker is held in the one chunk it took,
+// the calling thread runs every other chunk (parallel(2): eight chunks per thread, one worker).
+TEST(BatchParallel, AThreadHeldInOneChunkLeavesTheOthersToTheOtherThread) {
+    const std::size_t n = 64 * 16; // parallel(2, 64): 16 chunks of 64
+    ASSERT_EQ(expected_chunks(n, 2, 64).size(), 16u);
+    for (int round = 0; round < 10; ++round) {
+        std::atomic<bool> worker_started{false}, timed_out{false};
+        std::atomic<int> caller_chunks{0}, worker_chunks{0};
+        const int caller = thread_serial();
+        const auto wait_for = [&](const auto& ready) {
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+            while (!ready())
+                if (std::chrono::steady_clock::now() > deadline) {
+                    timed_out = true;
+                    return;
+                }
+        };
+        batch::detail::run(batch::parallel(2, 64), n, [&](std::size_t b, std::size_t) {
+            if (thread_serial() != caller) {
+                ++worker_chunks;
+                worker_started = true;
+                wait_for([&] { return caller_chunks.load() == 15; }); // all but this one
+                return;
+            }
+            if (b == 0) wait_for([&] { return worker_started.load(); }); // a worker takes one
+            ++caller_chunks;
+        });
+        ASSERT_FALSE(timed_out.load()) << "round " << round;
+        EXPECT_EQ(worker_chunks.load(), 1);
+        EXPECT_EQ(caller_chunks.load(), 15);
     }
 }
 

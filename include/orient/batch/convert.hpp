@@ -19,9 +19,9 @@
 // or arrays of different lengths, throw invalid_input naming the call. Outputs must not overlap the
 // inputs, except Euler angles to Euler angles exactly in place (the output the very array, or
 // arrays, of the input: each block is read whole before it is written). Threads: `policy` splits
-// the elements (costly_elements_per_thread chunks). Layouts: arrays of orient's types for every
-// pair; structures of arrays (Mat3SoA, EulerAnglesSoA) for matrix → Euler, Euler → matrix and Euler
-// → Euler, the pairs of representations that have them besides the quaternion's own
+// the elements (at least costly_elements_per_thread per thread). Layouts: arrays of orient's types
+// for every pair; structures of arrays (Mat3SoA, EulerAnglesSoA) for matrix → Euler, Euler → matrix
+// and Euler → Euler, the pairs of representations that have them besides the quaternion's own
 // (batch/quaternion_matrix.hpp, euler.hpp).
 #pragma once
 

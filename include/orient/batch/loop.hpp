@@ -65,34 +65,36 @@ enum class stores {
 };
 
 /// Execution policy of a batch call: `threads` = 1 (the default) runs on the calling thread;
-/// `parallel(n)` splits the elements into up to n contiguous chunks (edges multiples of 64
-/// elements), runs chunk 0 on the calling thread and the others on orient's worker threads, and
-/// returns when all are done. An exception thrown by a chunk is rethrown once every chunk has
-/// finished (the lowest chunk's, when several throw).
+/// `parallel(n)` runs the call on the calling thread and n − 1 of orient's worker threads, and
+/// returns when all are done. The elements are cut into contiguous chunks (edges multiples of 64
+/// elements), about eight per thread, which the threads take in turn, each its next chunk as soon
+/// as it is done with one: a thread that runs slower (descheduled, or sharing its core with other
+/// work) takes fewer, and the call ends when the work does, not when the slowest thread's share
+/// does. The calling thread takes chunk 0. An exception thrown by a chunk is rethrown once every
+/// chunk has finished (the lowest chunk's, when several throw).
 ///
 /// The workers are started on the first parallel call and reused by every later one (one pool per
-/// program, joined at exit; grown to n − 1 workers for the largest n asked for, at most 255: the
-/// chunks of a larger n are shared out among those). Handing a call to them costs a wake-up, some
-/// µs (less when calls follow each other closely: an idle worker polls for 50 µs before it
-/// sleeps). The calling thread also runs every chunk that no worker has started by the time its
-/// own is done. The pool runs one call at a time: a call made while it is busy (from another
-/// thread, or from inside a kernel of a parallel call) runs its chunks one after the other on its
-/// own thread, so concurrent and nested calls work and never wait for one another. After fork()
-/// the child has no workers; its parallel calls run every chunk on the calling thread.
+/// program, joined at exit; grown to n − 1 workers for the largest n asked for, at most 255: a
+/// larger n runs on those). Handing a call to them costs a wake-up, some µs (less when calls
+/// follow each other closely: an idle worker polls for 50 µs before it sleeps); chunks no worker
+/// has started run on the calling thread. The pool runs one call at a time: a call made while it
+/// is busy (from another thread, or from inside a kernel of a parallel call) runs its chunks one
+/// after the other on its own thread, so concurrent and nested calls work and never wait for one
+/// another. After fork() the child has no workers; its parallel calls run every chunk on the
+/// calling thread.
 ///
 /// Each element is computed by the same code however the chunks are run, so the results are bit
 /// for bit those of one thread, except where the compiler contracts multiply-adds into FMA
 /// (-march=native, -mfma): then the vector loop and its scalar remainder may round an element
 /// differently by an ulp, and chunk edges decide which of the two computes it (-ffp-contract=off
 /// restores bit equality; the chunk edges depend only on n, `threads` and the minimum below).
-/// There are at most n / `min_elements_per_thread` chunks (fewer threads for smaller arrays), so
-/// a chunk has about that many elements at least (the last one may be shorter).
-/// 0, the default, lets each kernel choose by its cost per element:
-/// detail::cheap_elements_per_thread (2^18) for the kernels of a few cycles per element
-/// (products, rotations, matrices, normalize, nlerp, fast slerp), for which two threads pay only
-/// on large arrays (and, memory-bound, not much even then), and detail::costly_elements_per_thread
-/// (2^12) for those of tens of cycles or more (Euler angles, accurate slerp, axis-angle and
-/// rotation vectors).
+/// At most n / `min_elements_per_thread` threads take part (fewer for smaller arrays), so each
+/// thread has about that many elements to do at least. 0, the default, lets each kernel choose by
+/// its cost per element: detail::cheap_elements_per_thread (2^18) for the kernels of a few cycles
+/// per element (products, rotations, matrices, normalize, nlerp, fast slerp), for which two threads
+/// pay only on large arrays (and, memory-bound, not much even then), and
+/// detail::costly_elements_per_thread (2^12) for those of tens of cycles or more (Euler angles,
+/// accurate slerp, axis-angle and rotation vectors).
 ///
 /// `output` says how the memory-bound kernels write their output arrays (batch::stores).
 struct parallel {
@@ -121,14 +123,24 @@ struct parallel {
 namespace detail {
 
 /// Calls kernel(begin, end) on [0, n) split as `policy` says (`automatic_per_thread`: the
-/// kernel's own minimum chunk, for policy.min_elements_per_thread = 0): chunks of
-/// ⌈⌈n / threads⌉ / 64⌉ · 64 elements, the last one shorter, threads = min(policy.threads,
-/// max(1, n / minimum)); a single chunk (n = 0 included) is one call kernel(0, n) on the calling
-/// thread. Chunk edges are multiples of 64 elements so that no two threads write the same cache
-/// line of a float or double array. The chunks run on the worker pool (batch/thread_pool.hpp) or,
-/// when it is busy, one after the other on the calling thread; either way every chunk runs, and
-/// an exception thrown by one (the lowest chunk's, when several throw) is rethrown here after all
-/// have finished.
+/// kernel's own minimum per thread, for policy.min_elements_per_thread = 0): threads =
+/// min(policy.threads, max(1, n / minimum)); for threads > 1, chunks of ⌈⌈n / (8 · threads)⌉ / 64⌉
+/// · 64 elements (chunks_per_thread = 8), the last one shorter; a single chunk (n = 0 and threads
+/// = 1 included) is one call kernel(0, n) on the calling thread. Chunk edges are multiples of 64
+/// elements so that no two threads write the same cache line of a float or double array. The
+/// chunks run on the calling thread and threads − 1 workers of the pool (batch/thread_pool.hpp;
+/// at most its max_workers), each thread taking the next unclaimed chunk when it is done with
+/// one, or, when the pool is busy, one after the other on the calling thread; either way every
+/// chunk runs, and an exception thrown by one (the lowest chunk's, when several throw) is
+/// rethrown here after all have finished.
+///
+/// Why eight chunks per thread: with one each, the call lasts as long as its slowest thread's
+/// share. Measured on this project's 2-vCPU VM (2026-12-25), the accurate float slerp of
+/// 4,000,000 SoA pairs: its two halves took 35.5 ms on one vCPU and 49 ms on the other run at
+/// the same time (the VM's second vCPU ran slower while the first was busy), 1.37–1.68× the
+/// one-thread time in all. Chunks taken in turn let the faster thread do more. Eight keeps the
+/// chunks' claims (one compare-and-swap each) and the kernels' per-call set-up negligible.
+inline constexpr std::size_t chunks_per_thread = 8;
 inline constexpr std::size_t cheap_elements_per_thread = std::size_t(1) << 18;
 inline constexpr std::size_t costly_elements_per_thread = std::size_t(1) << 12;
 
@@ -174,16 +186,23 @@ inline void run(const parallel& policy, std::size_t n, const Kernel& kernel,
     const std::size_t per =
         policy.min_elements_per_thread == 0 ? automatic_per_thread : policy.min_elements_per_thread;
     threads = std::min(threads, std::max<std::size_t>(1, n / per));
+    if (threads <= 1) {
+        kernel(std::size_t(0), n);
+        return;
+    }
     constexpr std::size_t align = 64;
-    const std::size_t chunk = ((n + threads - 1) / threads + align - 1) / align * align;
-    const std::size_t chunks = threads <= 1 ? 1 : (n + chunk - 1) / chunk;
+    const std::size_t pieces =
+        std::min(threads, worker_pool::max_chunks / chunks_per_thread) * chunks_per_thread;
+    const std::size_t chunk = ((n + pieces - 1) / pieces + align - 1) / align * align;
+    const std::size_t chunks = (n + chunk - 1) / chunk;
     if (chunks <= 1) {
         kernel(std::size_t(0), n);
         return;
     }
     chunked_call<Kernel> call(kernel, n, chunk);
     worker_pool* const pool = shared_pool();
-    if (pool == nullptr || !pool->try_run(&chunked_call<Kernel>::run_chunk, &call, chunks))
+    const std::size_t helpers = std::min(threads - 1, worker_pool::max_workers);
+    if (pool == nullptr || !pool->try_run(&chunked_call<Kernel>::run_chunk, &call, chunks, helpers))
         for (std::size_t c = 0; c < chunks; ++c)
             chunked_call<Kernel>::run_chunk(&call, c);
     call.rethrow_error();

@@ -3,19 +3,18 @@
 // matrices, into arrays of orient's types.
 //
 // Element i is anim.sample(times[i]), anim.placement(times[i]) or to_mat4 of the latter, bit for
-// bit: the same code per element. A chunk (a thread's part) whose times are in non-decreasing
-// order samples through one PathCursor, so times that stay in one key interval skip the interval
-// searches; other chunks sample without one (a cursor left by a random previous time is a hint
-// that mostly misses, and its test a branch that mispredicts: measured 10-18 % slower than no
-// cursor on random times). Either way the result is the same and does not depend on the order of
-// the times. Conventions as the animation's: wall time in, world
-// positions, body → world rotations, velocities per wall time unit (Pose), matrices with the
-// rotation in the upper-left 3×3 and the position in column 3.
-// Bad input: a non-finite time throws invalid_input naming the element (`batch::sample: times[i]
-// = …: …`); elements before it are written, the others are not (with several threads, other
-// chunks' elements may be). Every array of a call has the same length (invalid_input
-// otherwise); outputs must not overlap `times`.
-// Threads: path sampling costs tens to hundreds of ns per element, so the automatic chunk is
+// bit: the same code per element. A chunk (batch::parallel's unit of work) whose times are in
+// non-decreasing order samples through one PathCursor, so times that stay in one key interval skip
+// the interval searches; other chunks sample without one (a cursor left by a random previous time
+// is a hint that mostly misses, and its test a branch that mispredicts: measured 10-18 % slower
+// than no cursor on random times). Either way the result is the same and does not depend on the
+// order of the times. Conventions as the animation's: wall time in, world positions, body → world
+// rotations, velocities per wall time unit (Pose), matrices with the rotation in the upper-left 3×3
+// and the position in column 3. Bad input: a non-finite time throws invalid_input naming the
+// element (`batch::sample: times[i] = …: …`); elements before it are written, the others are not
+// (with several threads, other chunks' elements may be). Every array of a call has the same length
+// (invalid_input otherwise); outputs must not overlap `times`. Threads: path sampling costs tens to
+// hundreds of ns per element, so the automatic minimum per thread is
 // detail::costly_elements_per_thread (4096 elements).
 #pragma once
 

@@ -11,15 +11,18 @@
 // the running call that itself calls a parallel batch function) gets `false` back and its caller
 // runs the chunks itself, so no call ever waits for another and nesting cannot deadlock.
 //
-// Chunks are claimed through one 64-bit ticket, (chunk count << 32) | next chunk, by
-// compare-and-swap: the calling thread takes chunk 0, then every chunk still unclaimed when it
-// finishes (a worker that has not woken up yet costs nothing but its share of the work), and the
-// workers take the others. A worker reads the call's function and context only after its claim
-// succeeded, and the call does not return (nor the next one overwrite them) before every claimed
-// chunk has finished, so a worker waking late can never run a chunk of a finished call.
+// Chunks are claimed through one 64-bit ticket, (helpers << 56) | (chunk count << 28) | next
+// chunk, by compare-and-swap: the calling thread takes chunk 0, then every chunk still unclaimed
+// when it finishes (a worker that has not woken up yet costs nothing but its share of the work),
+// and the workers take the others, each its next chunk as soon as it is done with one. A call
+// may have more chunks than threads (detail::run makes about eight per thread), so a thread that
+// runs slower than the others (descheduled, or sharing its core) takes fewer of them. A worker
+// reads the call's function and context only after its claim succeeded, and the call does not
+// return (nor the next one overwrite them) before every claimed chunk has finished, so a worker
+// waking late can never run a chunk of a finished call.
 //
-// Worker k (from 0) takes chunks only of calls of more than k + 1 chunks, so a call of c chunks
-// wakes and occupies workers 0 … c − 2 only, however large an earlier call grew the pool.
+// Worker k (from 0) takes chunks only of calls that ask for more than k helpers, so a call of h
+// helpers wakes and occupies workers 0 … h − 1 only, however large an earlier call grew the pool.
 //
 // Waiting: a worker that finds nothing to claim spins for worker_spin (a batch function called in
 // a loop hands it the next call without a futex wake-up), then sleeps on its own condition
@@ -102,6 +105,8 @@ public:
     /// The most worker threads the pool starts: a call of more chunks shares them out among
     /// these and its calling thread.
     static constexpr std::size_t max_workers = 255;
+    /// The most chunks a call may have (the ticket's 28 bits for each of the count and the next).
+    static constexpr std::size_t max_chunks = (std::size_t(1) << 28) - 1;
     /// How long an idle worker polls for the next call before it sleeps, and how long a calling
     /// thread done with its own chunks polls for the workers' before it sleeps.
     static constexpr std::chrono::microseconds worker_spin{50};
@@ -127,17 +132,18 @@ public:
 
     /// Runs run_chunk(context, c) for every c in [0, chunks) and returns true once all have
     /// returned: chunk 0 and every chunk no worker has claimed by then on the calling thread, the
-    /// others on up to chunks − 1 workers. Returns false, having run nothing, when the pool is
-    /// running another call. Precondition: 2 ≤ chunks < 2^32.
-    bool try_run(chunk_function run_chunk, void* context, std::size_t chunks) {
+    /// others on up to `helpers` workers (each claims its next chunk when it is done with one).
+    /// Returns false, having run nothing, when the pool is running another call. Preconditions:
+    /// 2 ≤ chunks ≤ max_chunks, 1 ≤ helpers ≤ max_workers.
+    bool try_run(chunk_function run_chunk, void* context, std::size_t chunks, std::size_t helpers) {
         if (busy_.exchange(true, std::memory_order_acquire)) return false;
-        grow(std::min(chunks - 1, max_workers));
+        grow(helpers);
         function_ = run_chunk;
         context_ = context;
         finished_.store(0, std::memory_order_relaxed);
-        ticket_.store(std::uint64_t(chunks) << 32 | 1); // chunk 0 is the caller's
-        wake(chunks - 1);
-
+        ticket_.store(std::uint64_t(helpers) << 56 | std::uint64_t(chunks) << 28 |
+                      1); // chunk 0 is the caller's
+        wake(helpers);
         run_chunk(context, 0);
         std::size_t ran_here = 1;
         std::uint64_t t = ticket_.load(std::memory_order_acquire);
@@ -164,15 +170,18 @@ public:
     }
 
 private:
+    static std::size_t helpers_of(std::uint64_t t) {
+        return std::size_t(t >> 56);
+    }
     static std::size_t count_of(std::uint64_t t) {
-        return std::size_t(t >> 32);
+        return std::size_t(t >> 28) & max_chunks;
     }
     static std::size_t next_of(std::uint64_t t) {
-        return std::size_t(t & 0xffffffffu);
+        return std::size_t(t) & max_chunks;
     }
 
-    /// One worker thread: it takes chunks of calls of more than `index` + 1 chunks only, so
-    /// that a call wakes and keeps busy no more workers than it has chunks for.
+    /// One worker thread: it takes chunks of calls of more than `index` helpers only, so that a
+    /// call wakes and keeps busy no more workers than it asked for.
     struct worker {
         std::mutex mutex;
         std::condition_variable wake;
@@ -212,9 +221,9 @@ private:
     }
 
     void work(worker& self, std::size_t index) {
-        // A chunk this worker may take: the call has one, and more than index + 1 in all.
+        // A chunk this worker may take: the call has one left, and more than index helpers.
         const auto mine = [index](std::uint64_t t) {
-            return next_of(t) < count_of(t) && index + 1 < count_of(t);
+            return next_of(t) < count_of(t) && index < helpers_of(t);
         };
         const auto claimable = [&] { return mine(ticket_.load()) || stopping_.load(); };
         for (;;) {

@@ -3,11 +3,11 @@
 // a structure of arrays.
 //
 // Element i is track.rotation_at(times[i]) (or track.evaluate(times[i])) bit for bit: the same
-// code per element. A chunk (a thread's part) whose times are in non-decreasing order samples
-// through one TrackCursor, so times that stay in one interval skip the interval search; other
-// chunks sample without one (a cursor left by a random previous time is a hint that mostly
-// misses, and its test a branch that mispredicts). Either way the result is the same and does
-// not depend on the order of the times. Conventions as the track's: the time unit of its keys,
+// code per element. A chunk (batch::parallel's unit of work) whose times are in non-decreasing
+// order samples through one TrackCursor, so times that stay in one interval skip the interval
+// search; other chunks sample without one (a cursor left by a random previous time is a hint that
+// mostly misses, and its test a branch that mispredicts). Either way the result is the same and
+// does not depend on the order of the times. Conventions as the track's: the time unit of its keys,
 // quaternions in the track's hemisphere-aligned sign, angular velocity in the world frame in rad
 // per time unit. Bad input: a time the track refuses (NaN; with OutOfRange::extend, an infinite
 // time or one so far outside the keys that the curve overflows) throws invalid_input naming the

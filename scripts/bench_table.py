@@ -17,7 +17,12 @@ Benchmarks are named <op>/<library>/<scalar>/<N>. For every name the fastest rep
      fraction of the measured STREAM bandwidth (the larger of copy and triad, same scalar, with
      ordinary stores: the goal's reference) and of the same with non-temporal stores
      (stream_*_nt, the ceiling of kernels that stream their output);
-  3. the reference measurements (clock, STREAM).
+  3. the reference measurements (clock, STREAM);
+  4. the goals of issue 5, each with the measured values it is judged on and "met" or "not met":
+     every scalar op at most the faster peer's time; quaternion → Euler ≥ 3× Eigen's
+     eulerAngles; the float batch compute limits (above); the memory-bound batch kernels at
+     N = 4,000,000 ≥ 80 % of STREAM; two threads ≥ 1.8× one for the compute-bound kernels.
+Rows are in the order of ORDER below (the issue's list), then alphabetical.
 With a second JSON file (scripts/bench.sh on an AVX-512 machine: the float batch kernels at
 N = 64 and 256 and the clock, from a build for x86-64-v3, i.e. AVX2 and FMA), the batch table also
 prints those kernels' cycles per element from N = 64 to 256 in that build, and the compute-limit
@@ -44,6 +49,20 @@ CYCLE_GOALS = {
     "quat_to_euler_zxz": 7.0,
 }
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+# The batch kernels bound by memory at N = 4,000,000 (a few cycles per element; goal: >= 80 % of
+# STREAM there) and the compute-bound ones judged on two threads (goal: >= 1.8x one thread).
+MEMORY_BOUND = ("quat_product", "rotate_vec3", "rotate_vec3_by_one", "quat_to_mat3",
+                "mat3_to_quat", "normalize", "nlerp", "slerp_fast")
+STREAM_GOAL = 80.0
+THREADED = ("slerp", "quat_to_euler_zyx", "quat_to_euler_zxz")
+THREADS_GOAL = 1.8
+EULER_GOAL = 3.0
+# Row order: the issue's list of ops, then the rest alphabetically.
+ORDER = ("quat_product", "rotate_vec3", "rotate_vec3_by_one", "quat_to_mat3", "mat3_to_quat",
+         "normalize", "slerp", "nlerp", "slerp_fast", "axis_angle_to_quat", "quat_to_axis_angle",
+         "euler_zyx_to_quat", "quat_to_euler_zyx", "euler_zxz_to_quat", "quat_to_euler_zxz",
+         "mat3_to_euler_zyx", "mat3_to_euler_zxz", "track_linear", "track_cubic_spline",
+         "track_squad")
 
 
 def load(path):
@@ -108,6 +127,10 @@ def main(path, avx2_path=None):
             continue
         if (k[0], k[2], k[3]) not in ops:
             ops.append((k[0], k[2], k[3]))
+    ops.sort(key=lambda k: (ORDER.index(k[0]) if k[0] in ORDER else len(ORDER), k[0],
+                            k[1] != "float", k[2]))
+    goals = []  # (kind, goal, measured text, met); kinds printed in this order
+
 
     def ns(op, lib, scalar, n):
         v = per.get((op, lib, scalar, n))
@@ -129,12 +152,15 @@ def main(path, avx2_path=None):
     print("| op | scalar | N | orient ns/elem | Eigen ns/elem | glm ns/elem | orient/Eigen |"
           " orient/glm | ≤ faster peer |")
     print("|---|---|---|---|---|---|---|---|---|")
+    scalar_rows = []  # (row, orient / faster peer)
     for op, scalar, n in ops:
         o, e, g = ns(op, "orient", scalar, n), ns(op, "eigen", scalar, n), ns(op, "glm", scalar, n)
         if o is None or n in (SMALL_N, TINY_N):
             continue
         peers = [x for x in (e, g) if x is not None]
         ok = "–" if not peers else ("yes" if o <= min(peers) else "no")
+        if peers:
+            scalar_rows.append((f"{op} {scalar} {n}", o / min(peers)))
         print(f"| {op} | {scalar} | {n} | {fmt(o)} | {fmt(e)} | {fmt(g)} | "
               f"{fmt(o / e if e else None)} | {fmt(o / g if g else None)} | {ok} |")
     print()
@@ -167,12 +193,22 @@ def main(path, avx2_path=None):
         goal_txt = "–"
         judged = next((c for c in (c_avx2, c_marginal, c_small, cycles) if c is not None), None)
         if goal is not None and scalar == "float" and n == 65536:
-            goal_txt = f"{goal:g} ({'met' if judged is not None and judged <= 1.5 * goal else 'not met'})"
+            met = judged is not None and judged <= 1.5 * goal
+            goal_txt = f"{goal:g} ({'met' if met else 'not met'})"
+            goals.append((0, f"{op}, float batch, in L1, ≤ 1.5 × {goal:g} cycles per element"
+                          + (" (AVX2 build)" if c_avx2 is not None else ""),
+                          fmt(judged), met))
         frac = frac_nt = None
         if n == 4000000 and scalar in stream:
             frac = 100.0 * per[(op, lib, scalar, n)][1] / stream[scalar]
         if n == 4000000 and scalar in stream_nt:
             frac_nt = 100.0 * per[(op, lib, scalar, n)][1] / stream_nt[scalar]
+        if op in MEMORY_BOUND and frac is not None:
+            goals.append((1, f"{op}, {scalar} batch, N = 4,000,000, ≥ {STREAM_GOAL:g} % of STREAM",
+                          f"{frac:.0f} %", frac >= STREAM_GOAL))
+        if op in THREADED and mt and soa:
+            goals.append((2, f"{op}, {scalar}, N = {n}, two threads ≥ {THREADS_GOAL:g}× one",
+                          f"{soa / mt:.2f}×", soa / mt >= THREADS_GOAL))
         print(f"| {op} | {scalar} | {n} | {lib.replace('orient_', '')} | {fmt(b)} | "
               f"{fmt(cycles)} | {fmt(c_small) if n == 65536 else '–'} | "
               f"{fmt(c_marginal) if n == 65536 else '–'} | "
@@ -187,9 +223,22 @@ def main(path, avx2_path=None):
                 o, e = ns(op, "orient", scalar, n), ns(op, "eigen", scalar, n)
                 if o and e:
                     euler.append(f"{op} {scalar} {n}: {e / o:.2f}×")
+                    goals.append((3, f"{op}, {scalar}, N = {n}, ≥ {EULER_GOAL:g}× faster than Eigen's "
+                                  "eulerAngles", f"{e / o:.2f}×", e / o >= EULER_GOAL))
     if euler:
         print("quat → Euler, Eigen's toRotationMatrix().eulerAngles() time / orient's (goal ≥ 3×): "
               + "; ".join(euler))
+    print()
+    slower = [(row, r) for row, r in scalar_rows if r > 1.0]
+    print(f"Goals (issue 5): scalar ops at most the faster peer's time: {len(scalar_rows) - len(slower)}"
+          f" of {len(scalar_rows)} rows met"
+          + ("; not met (orient / faster peer): "
+             + ", ".join(f"{row} {r:.2f}" for row, r in slower) if slower else ""))
+    print()
+    print("| goal | measured | |")
+    print("|---|---|---|")
+    for _, goal, measured, met in sorted(goals, key=lambda g: g[0]):
+        print(f"| {goal} | {measured} | {'met' if met else '**not met**'} |")
 
 
 if __name__ == "__main__":

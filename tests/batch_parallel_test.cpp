@@ -174,8 +174,44 @@ TEST(BatchParallel, WorkersRunChunksWhileTheCallerRunsItsOwn) {
     }
 }
 
-// The chunks are taken in turn, not dealt out: while the worker is held in the one chunk it took,
-// the calling thread runs every other chunk (parallel(2): eight chunks per thread, one worker).
+// Each thread runs its own share of the chunks in order (parallel(2): eight chunks per thread,
+// the caller's share 0 … 7, the worker's 8 … 15): with each thread held in the last chunk of its
+// share until the other has started eight chunks (every chunk is then claimed), neither can take
+// the other's, and the caller runs 0 to 7 and the worker 8 to 15, in order.
+TEST(BatchParallel, EachThreadRunsItsOwnShareInOrder) {
+    const std::size_t n = 64 * 16; // parallel(2, 64): 16 chunks of 64
+    ASSERT_EQ(expected_chunks(n, 2, 64).size(), 16u);
+    for (int round = 0; round < 10; ++round) {
+        std::mutex mutex;
+        std::vector<std::size_t> orders[2]; // the caller's, the worker's
+        std::atomic<int> started[2] = {0, 0};
+        std::atomic<bool> timed_out{false};
+        const int caller = thread_serial();
+        const auto wait_for = [&](const std::atomic<int>& count, int value) {
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+            while (count.load() < value)
+                if (std::chrono::steady_clock::now() > deadline) {
+                    timed_out = true;
+                    return;
+                }
+        };
+        batch::detail::run(batch::parallel(2, 64), n, [&](std::size_t b, std::size_t) {
+            const int me = thread_serial() == caller ? 0 : 1, other = 1 - me;
+            {
+                const std::lock_guard<std::mutex> lock(mutex);
+                orders[me].push_back(b / 64);
+            }
+            if (++started[me] == 8) wait_for(started[other], 8);
+        });
+        ASSERT_FALSE(timed_out.load()) << "round " << round;
+        EXPECT_EQ(orders[0], (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+        EXPECT_EQ(orders[1], (std::vector<std::size_t>{8, 9, 10, 11, 12, 13, 14, 15}));
+    }
+}
+
+// A thread that is slow in its share has its last chunks taken by the other: while the worker is
+// held in the first chunk of its share, the calling thread runs its own share and then every
+// other chunk of the worker's, from the back.
 TEST(BatchParallel, AThreadHeldInOneChunkLeavesTheOthersToTheOtherThread) {
     const std::size_t n = 64 * 16; // parallel(2, 64): 16 chunks of 64
     ASSERT_EQ(expected_chunks(n, 2, 64).size(), 16u);

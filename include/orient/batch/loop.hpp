@@ -67,11 +67,13 @@ enum class stores {
 /// Execution policy of a batch call: `threads` = 1 (the default) runs on the calling thread;
 /// `parallel(n)` runs the call on the calling thread and n − 1 of orient's worker threads, and
 /// returns when all are done. The elements are cut into contiguous chunks (edges multiples of 64
-/// elements), about eight per thread, which the threads take in turn, each its next chunk as soon
-/// as it is done with one: a thread that runs slower (descheduled, or sharing its core with other
-/// work) takes fewer, and the call ends when the work does, not when the slowest thread's share
-/// does. The calling thread takes chunk 0. An exception thrown by a chunk is rethrown once every
-/// chunk has finished (the lowest chunk's, when several throw).
+/// elements), about eight per thread; each thread runs a contiguous share of them (the calling
+/// thread the first), in order, and then takes the chunks still unclaimed at the end of the
+/// others' shares: while the threads run alike each does its own part of the arrays, the same
+/// call after call, and a thread that runs slower (descheduled, or sharing its core with other
+/// work) has its last chunks done by the others, so the call ends when the work does, not when
+/// the slowest thread's share does. An exception thrown by a chunk is rethrown once every chunk
+/// has finished (the lowest chunk's, when several throw).
 ///
 /// The workers are started on the first parallel call and reused by every later one (one pool per
 /// program, joined at exit; grown to n − 1 workers for the largest n asked for, at most 255: a
@@ -128,18 +130,24 @@ namespace detail {
 /// · 64 elements (chunks_per_thread = 8), the last one shorter; a single chunk (n = 0 and threads
 /// = 1 included) is one call kernel(0, n) on the calling thread. Chunk edges are multiples of 64
 /// elements so that no two threads write the same cache line of a float or double array. The
-/// chunks run on the calling thread and threads − 1 workers of the pool (batch/thread_pool.hpp;
-/// at most its max_workers), each thread taking the next unclaimed chunk when it is done with
-/// one, or, when the pool is busy, one after the other on the calling thread; either way every
-/// chunk runs, and an exception thrown by one (the lowest chunk's, when several throw) is
-/// rethrown here after all have finished.
+/// chunks run on the calling thread and min(threads, chunks) − 1 workers of the pool
+/// (batch/thread_pool.hpp; at most its max_workers), each with a contiguous share of them that
+/// it runs in order before it takes the others' last unclaimed chunks, or, when the pool is busy,
+/// one after the other on the calling thread; either way every chunk runs, and an exception
+/// thrown by one (the lowest chunk's, when several throw) is rethrown here after all have
+/// finished.
 ///
 /// Why eight chunks per thread: with one each, the call lasts as long as its slowest thread's
 /// share. Measured on this project's 2-vCPU VM (2026-12-25), the accurate float slerp of
 /// 4,000,000 SoA pairs: its two halves took 35.5 ms on one vCPU and 49 ms on the other run at
-/// the same time (the VM's second vCPU ran slower while the first was busy), 1.37–1.68× the
-/// one-thread time in all. Chunks taken in turn let the faster thread do more. Eight keeps the
-/// chunks' claims (one compare-and-swap each) and the kernels' per-call set-up negligible.
+/// the same time (the VM's vCPUs share their cores with other guests' work at times), 1.37–1.68×
+/// the one-thread time in all. Eight lets the faster thread take a slower one's last chunks.
+/// Stand-alone, quaternion → Euler on 8,000,000 SoA floats with the worker's vCPU shared with a
+/// busy thread: one chunk per thread 0.94–0.96× one thread, chunks handed out in turn from one
+/// counter 1.26–1.44×, these shares 1.43–1.53×; on two idle vCPUs all 1.85–2.00×. The shares
+/// keep each thread on its own part of the arrays: on 65,536 elements (110 µs of work, the
+/// arrays in the two cores' L2) one chunk per thread took 53.8 µs on two, one counter 61.2,
+/// the shares 55.6 (medians of 3000 calls).
 inline constexpr std::size_t chunks_per_thread = 8;
 inline constexpr std::size_t cheap_elements_per_thread = std::size_t(1) << 18;
 inline constexpr std::size_t costly_elements_per_thread = std::size_t(1) << 12;
@@ -201,7 +209,7 @@ inline void run(const parallel& policy, std::size_t n, const Kernel& kernel,
     }
     chunked_call<Kernel> call(kernel, n, chunk);
     worker_pool* const pool = shared_pool();
-    const std::size_t helpers = std::min(threads - 1, worker_pool::max_workers);
+    const std::size_t helpers = std::min({threads - 1, chunks - 1, worker_pool::max_workers});
     if (pool == nullptr || !pool->try_run(&chunked_call<Kernel>::run_chunk, &call, chunks, helpers))
         for (std::size_t c = 0; c < chunks; ++c)
             chunked_call<Kernel>::run_chunk(&call, c);

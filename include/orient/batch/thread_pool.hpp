@@ -11,15 +11,21 @@
 // the running call that itself calls a parallel batch function) gets `false` back and its caller
 // runs the chunks itself, so no call ever waits for another and nesting cannot deadlock.
 //
-// Chunks are claimed through one 64-bit ticket, (helpers << 56) | (chunk count << 28) | next
-// chunk, by compare-and-swap: the calling thread takes chunk 0, then every chunk still unclaimed
-// when it finishes (a worker that has not woken up yet costs nothing but its share of the work),
-// and the workers take the others, each its next chunk as soon as it is done with one. A call
-// may have more chunks than threads (detail::run makes about eight per thread), so a thread that
-// runs slower than the others (descheduled, or sharing its core) takes fewer of them. A worker
-// reads the call's function and context only after its claim succeeded, and the call does not
-// return (nor the next one overwrite them) before every claimed chunk has finished, so a worker
-// waking late can never run a chunk of a finished call.
+// Chunks are shared out, then stolen. A call of c chunks and h helpers gives each of its h + 1
+// participants (participant 0 the calling thread, participant k + 1 worker k) a contiguous
+// share of about c / (h + 1) chunks, in one 64-bit word per participant, (h << 56) | (next << 28)
+// | end, on a cache line of its own. A participant takes the chunks of its share from the front,
+// one at a time, by compare-and-swap on its own word; once its share is empty it steals single
+// chunks from the back of the others' shares (the same compare-and-swap, on their words, so no
+// chunk is taken twice). While the threads run alike, each runs its own share, in order: the
+// same part of the arrays on the same thread call after call (its cache stays warm) and no cache
+// line passes between them but at the end. A thread that runs slower (descheduled, or sharing
+// its core) has its last chunks taken by the others (detail::run makes about eight per thread),
+// and a worker that wakes late finds its share taken, so the call ends when the work does.
+// A participant reads the call's function and context only after a claim succeeded, and the
+// call does not return (nor the next one overwrite them) before every claimed chunk has finished,
+// so a worker waking late can never run a chunk of a finished call. Every claim checks the word's
+// h, so a worker takes chunks only of calls that asked for it.
 //
 // Worker k (from 0) takes chunks only of calls that ask for more than k helpers, so a call of h
 // helpers wakes and occupies workers 0 … h − 1 only, however large an earlier call grew the pool.
@@ -105,7 +111,7 @@ public:
     /// The most worker threads the pool starts: a call of more chunks shares them out among
     /// these and its calling thread.
     static constexpr std::size_t max_workers = 255;
-    /// The most chunks a call may have (the ticket's 28 bits for each of the count and the next).
+    /// The most chunks a call may have (28 bits for each of a share's next and end).
     static constexpr std::size_t max_chunks = (std::size_t(1) << 28) - 1;
     /// How long an idle worker polls for the next call before it sleeps, and how long a calling
     /// thread done with its own chunks polls for the workers' before it sleeps.
@@ -131,29 +137,31 @@ public:
     }
 
     /// Runs run_chunk(context, c) for every c in [0, chunks) and returns true once all have
-    /// returned: chunk 0 and every chunk no worker has claimed by then on the calling thread, the
-    /// others on up to `helpers` workers (each claims its next chunk when it is done with one).
+    /// returned: the calling thread and up to `helpers` workers each run a contiguous share of
+    /// the chunks (the caller the first, from chunk 0, which it always runs itself), then take
+    /// the chunks still unclaimed in the others'.
     /// Returns false, having run nothing, when the pool is running another call. Preconditions:
-    /// 2 ≤ chunks ≤ max_chunks, 1 ≤ helpers ≤ max_workers.
+    /// 1 ≤ helpers < chunks ≤ max_chunks, helpers ≤ max_workers.
     bool try_run(chunk_function run_chunk, void* context, std::size_t chunks, std::size_t helpers) {
         if (busy_.exchange(true, std::memory_order_acquire)) return false;
         grow(helpers);
         function_ = run_chunk;
         context_ = context;
         finished_.store(0, std::memory_order_relaxed);
-        ticket_.store(std::uint64_t(helpers) << 56 | std::uint64_t(chunks) << 28 |
-                      1); // chunk 0 is the caller's
+        // Participant p's share: [p · chunks / P, (p + 1) · chunks / P), P = helpers + 1 (none
+        // empty, as helpers < chunks). The caller's is posted without its chunk 0, which it runs
+        // itself whatever the workers do.
+        const std::size_t participants = helpers + 1;
+        for (std::size_t p = participants; p-- > 0;)
+            shares_[p].word.store(pack(helpers, p == 0 ? 1 : p * chunks / participants,
+                                       (p + 1) * chunks / participants),
+                                  std::memory_order_release);
         wake(helpers);
         run_chunk(context, 0);
-        std::size_t ran_here = 1;
-        std::uint64_t t = ticket_.load(std::memory_order_acquire);
-        while (next_of(t) < count_of(t)) {
-            if (ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
-                                              std::memory_order_acquire)) {
-                run_chunk(context, next_of(t));
-                ++ran_here;
-                t = ticket_.load(std::memory_order_acquire);
-            }
+        std::size_t ran_here = 1, chunk = 0;
+        while (claim(0, participants, chunk)) {
+            run_chunk(context, chunk);
+            ++ran_here;
         }
 
         // Every chunk is claimed; wait for those the workers took.
@@ -170,14 +178,52 @@ public:
     }
 
 private:
+    /// A participant's share of a call: (helpers << 56) | (next << 28) | end, chunks [next, end)
+    /// unclaimed.
+    struct alignas(64) share {
+        std::atomic<std::uint64_t> word{0};
+    };
+    static std::uint64_t pack(std::size_t helpers, std::size_t next, std::size_t end) {
+        return std::uint64_t(helpers) << 56 | std::uint64_t(next) << 28 | std::uint64_t(end);
+    }
     static std::size_t helpers_of(std::uint64_t t) {
         return std::size_t(t >> 56);
     }
-    static std::size_t count_of(std::uint64_t t) {
+    static std::size_t next_of(std::uint64_t t) {
         return std::size_t(t >> 28) & max_chunks;
     }
-    static std::size_t next_of(std::uint64_t t) {
+    static std::size_t end_of(std::uint64_t t) {
         return std::size_t(t) & max_chunks;
+    }
+    /// Whether participant `self` (0: the caller, k + 1: worker k) may take a chunk of the share
+    /// in word t: one is left, and t's call asked for that participant.
+    static bool may_take(std::uint64_t t, std::size_t self) {
+        return next_of(t) < end_of(t) && self <= helpers_of(t);
+    }
+
+    /// Claims a chunk for participant `self`: the next of its own share, or else the last of
+    /// another's among shares [0, participants) (from self + 1 on, round). False when none of
+    /// them has one left that self may take.
+    bool claim(std::size_t self, std::size_t participants, std::size_t& chunk) {
+        std::atomic<std::uint64_t>& own = shares_[self].word;
+        std::uint64_t t = own.load(std::memory_order_acquire);
+        while (may_take(t, self))
+            if (own.compare_exchange_weak(t, t + (std::uint64_t(1) << 28),
+                                          std::memory_order_acq_rel, std::memory_order_acquire)) {
+                chunk = next_of(t);
+                return true;
+            }
+        for (std::size_t k = 1; k < participants; ++k) {
+            std::atomic<std::uint64_t>& other = shares_[(self + k) % participants].word;
+            t = other.load(std::memory_order_acquire);
+            while (may_take(t, self))
+                if (other.compare_exchange_weak(t, t - 1, std::memory_order_acq_rel,
+                                                std::memory_order_acquire)) {
+                    chunk = end_of(t) - 1;
+                    return true;
+                }
+        }
+        return false;
     }
 
     /// One worker thread: it takes chunks of calls of more than `index` helpers only, so that a
@@ -221,23 +267,23 @@ private:
     }
 
     void work(worker& self, std::size_t index) {
-        // A chunk this worker may take: the call has one left, and more than index helpers.
-        const auto mine = [index](std::uint64_t t) {
-            return next_of(t) < count_of(t) && index < helpers_of(t);
+        const std::size_t me = index + 1; // participant number
+        // A call has posted a share for this worker.
+        const auto claimable = [&] {
+            return may_take(shares_[me].word.load(), me) || stopping_.load();
         };
-        const auto claimable = [&] { return mine(ticket_.load()) || stopping_.load(); };
         for (;;) {
-            std::uint64_t t = ticket_.load(std::memory_order_acquire);
-            while (mine(t)) {
-                if (ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
-                                                  std::memory_order_acquire)) {
-                    function_(context_, next_of(t));
-                    finished_.fetch_add(1);
-                    if (caller_sleeping_.load()) {
-                        { const std::lock_guard<std::mutex> lock(mutex_); }
-                        done_.notify_one();
-                    }
-                    t = ticket_.load(std::memory_order_acquire);
+            // The call's participants, from this worker's own share (posted by the call that
+            // woke it; a later call's shares are told apart by their words' helpers).
+            const std::size_t participants =
+                helpers_of(shares_[me].word.load(std::memory_order_acquire)) + 1;
+            std::size_t chunk = 0;
+            while (claim(me, std::max(participants, me + 1), chunk)) {
+                function_(context_, chunk);
+                finished_.fetch_add(1);
+                if (caller_sleeping_.load()) {
+                    { const std::lock_guard<std::mutex> lock(mutex_); }
+                    done_.notify_one();
                 }
             }
             if (stopping_.load()) return;
@@ -250,11 +296,11 @@ private:
         }
     }
 
-    // Written by the busy call before it posts the ticket, read by a worker after its claim.
+    // Written by the busy call before it posts the shares, read by a worker after its claim.
     chunk_function function_ = nullptr;
     void* context_ = nullptr;
 
-    alignas(64) std::atomic<std::uint64_t> ticket_{0}; // polled by idle workers
+    share shares_[max_workers + 1]; // per participant; a worker polls its own when idle
     alignas(64) std::atomic<std::size_t> finished_{0}; // workers' finished chunks of this call
     std::atomic<bool> caller_sleeping_{false};
     alignas(64) std::atomic<bool> busy_{false};

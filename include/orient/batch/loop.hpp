@@ -78,12 +78,12 @@ enum class stores {
 /// The workers are started on the first parallel call and reused by every later one (one pool per
 /// program, joined at exit; grown to n − 1 workers for the largest n asked for, at most 255: a
 /// larger n runs on those). Handing a call to them costs a wake-up, some µs (less when calls
-/// follow each other closely: an idle worker polls for 50 µs before it sleeps); chunks no worker
-/// has started run on the calling thread. The pool runs one call at a time: a call made while it
-/// is busy (from another thread, or from inside a kernel of a parallel call) runs its chunks one
-/// after the other on its own thread, so concurrent and nested calls work and never wait for one
-/// another. After fork() the child has no workers; its parallel calls run every chunk on the
-/// calling thread.
+/// follow each other closely: an idle worker polls for 50 µs before it sleeps); the share of a
+/// worker that wakes late is done by the other threads. The pool runs one call at a time: a call
+/// made while it is busy (from another thread, or from inside a kernel of a parallel call) runs its
+/// chunks one after the other on its own thread, so concurrent and nested calls work and never wait
+/// for one another. After fork() the child has no workers; its parallel calls run every chunk on
+/// the calling thread.
 ///
 /// Each element is computed by the same code however the chunks are run, so the results are bit
 /// for bit those of one thread, except where the compiler contracts multiply-adds into FMA

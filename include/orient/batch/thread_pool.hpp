@@ -152,10 +152,11 @@ public:
         // empty, as helpers < chunks). The caller's is posted without its chunk 0, which it runs
         // itself whatever the workers do.
         const std::size_t participants = helpers + 1;
+        // Sequentially consistent stores, as the sleeping flags wake() reads: a worker that
+        // goes to sleep after the check sees its share (no lost wake-up).
         for (std::size_t p = participants; p-- > 0;)
             shares_[p].word.store(pack(helpers, p == 0 ? 1 : p * chunks / participants,
-                                       (p + 1) * chunks / participants),
-                                  std::memory_order_release);
+                                       (p + 1) * chunks / participants));
         wake(helpers);
         run_chunk(context, 0);
         std::size_t ran_here = 1, chunk = 0;

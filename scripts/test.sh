@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Builds and runs every test twice: Release with g++, and Debug with clang++ under
 # AddressSanitizer + UndefinedBehaviorSanitizer, where the libFuzzer targets (fuzz/) also build
-# and run a short smoke pass over their seed corpora. Warnings are errors in both.
-# Usage: scripts/test.sh [release|sanitize]   (default: both)
+# and run a short smoke pass over their seed corpora; then the test programs that run batch
+# calls on several threads (the worker pool, orient/batch/thread_pool.hpp) a third time, Debug
+# with clang++ under ThreadSanitizer. Warnings are errors in all three.
+# Usage: scripts/test.sh [release|sanitize|thread]   (default: all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/ensure-packages.sh cmake ninja-build g++ clang libclang-rt-14-dev pkg-config \
@@ -43,4 +45,20 @@ if [[ $which == all || $which == sanitize ]]; then
         run debug-clang-asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
         -DORIENT_SANITIZE=address,undefined -DORIENT_BUILD_FUZZ=ON \
         -DORIENT_TEST_HEADER_WARNINGS=OFF -DORIENT_TEST_NO_DISPATCH=OFF "${march[@]}"
+fi
+if [[ $which == all || $which == thread ]]; then
+    # The programs whose tests call batch::parallel (concurrent callers, nested calls, calls
+    # at exit, chunks taken from other threads' shares), under ThreadSanitizer: about two
+    # minutes, so only these are built.
+    echo "=== debug-clang-tsan"
+    tsan_tests=(batch_parallel_test batch_test batch_convert_test batch_track_test batch_path_test
+        batch_streaming_test)
+    cmake -S . -B build/debug-clang-tsan -G Ninja -DORIENT_WERROR=ON -DCMAKE_BUILD_TYPE=Debug \
+        -DCMAKE_CXX_COMPILER=clang++ -DORIENT_SANITIZE=thread -DORIENT_TEST_HEADER_WARNINGS=OFF \
+        -DORIENT_TEST_NO_DISPATCH=OFF >/dev/null
+    cmake --build build/debug-clang-tsan -j "$jobs" --target "${tsan_tests[@]}"
+    for t in "${tsan_tests[@]}"; do
+        TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+            "build/debug-clang-tsan/tests/$t" --gtest_brief=1
+    done
 fi

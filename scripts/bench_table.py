@@ -131,7 +131,6 @@ def main(path, avx2_path=None):
                             k[1] != "float", k[2]))
     goals = []  # (kind, goal, measured text, met); kinds printed in this order
 
-
     def ns(op, lib, scalar, n):
         v = per.get((op, lib, scalar, n))
         return v[0] if v else None

@@ -218,6 +218,7 @@ TEST(BatchParallel, AThreadHeldInOneChunkLeavesTheOthersToTheOtherThread) {
     for (int round = 0; round < 10; ++round) {
         std::atomic<bool> worker_started{false}, timed_out{false};
         std::atomic<int> caller_chunks{0}, worker_chunks{0};
+        std::vector<std::size_t> caller_order; // written by the caller only
         const int caller = thread_serial();
         const auto wait_for = [&](const auto& ready) {
             const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -235,11 +236,15 @@ TEST(BatchParallel, AThreadHeldInOneChunkLeavesTheOthersToTheOtherThread) {
                 return;
             }
             if (b == 0) wait_for([&] { return worker_started.load(); }); // a worker takes one
+            caller_order.push_back(b / 64);
             ++caller_chunks;
         });
         ASSERT_FALSE(timed_out.load()) << "round " << round;
         EXPECT_EQ(worker_chunks.load(), 1);
         EXPECT_EQ(caller_chunks.load(), 15);
+        // Its own share in order, then the worker's from the back (the worker holds chunk 8).
+        EXPECT_EQ(caller_order,
+                  (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 15, 14, 13, 12, 11, 10, 9}));
     }
 }
 

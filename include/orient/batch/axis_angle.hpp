@@ -157,16 +157,14 @@ template<class T>
 inline bool rotation_vector_quat_kernel(const T* vx, const T* vy, const T* vz, std::size_t m,
                                         T threshold, T* x, T* y, T* z, T* w) {
     alignas(64) T n2[angle_block], theta[angle_block];
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < m; ++e)
+    detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
         n2[e] = vx[e] * vx[e] + vy[e] * vy[e] + vz[e] * vz[e], theta[e] = n2[e];
+    });
     square_roots_in_place(theta, m);
-    int rejected = 0;
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < m; ++e)
-        rejected |= int(rotation_vector_quat_element(vx[e], vy[e], vz[e], n2[e], theta[e],
-                                                     threshold, x[e], y[e], z[e], w[e]));
-    return rejected != 0;
+    return detail::any_index<int>(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
+        return rotation_vector_quat_element(vx[e], vy[e], vz[e], n2[e], theta[e], threshold, x[e],
+                                            y[e], z[e], w[e]);
+    });
 }
 
 /// Whether the quaternion → axis/angle (rotation vector) kernel leaves the element to the scalar
@@ -195,16 +193,14 @@ inline bool quat_axis_angle_kernel(const T* x, const T* y, const T* z, const T* 
                                    T* ax, T* ay, T* az, T* angle) {
     using D = double;
     alignas(64) D s[angle_block], cw[angle_block], n2[angle_block];
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < m; ++e) {
+    detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
         const D sg = canonical_sign(D(w[e]));
         const D vx = D(x[e]) * sg, vy = D(y[e]) * sg, vz = D(z[e]) * sg;
         n2[e] = vx * vx + vy * vy + vz * vz;
         s[e] = n2[e], cw[e] = D(w[e]) * sg;
-    }
+    });
     square_roots_in_place(s, m); // |v| (0 for v = 0)
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < m; ++e) {
+    detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
         const D sg = canonical_sign(D(w[e]));
         const bool zero = (x[e] == T(0)) & (y[e] == T(0)) & (z[e] == T(0));
         // v·(1/|v|) with a division, as the scalar (then the axis is its value bit for bit).
@@ -212,10 +208,8 @@ inline bool quat_axis_angle_kernel(const T* x, const T* y, const T* z, const T* 
         ax[e] = static_cast<T>(select(zero, D(1), D(x[e]) * sg * r));
         ay[e] = static_cast<T>(select(zero, D(0), D(y[e]) * sg * r));
         az[e] = static_cast<T>(select(zero, D(0), D(z[e]) * sg * r));
-    }
-    int rejected = 0;
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < m; ++e) {
+    });
+    return detail::any_index<int>(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
         // The scalar's atan2 for its arguments (w ≥ 0 here), vector form.
         D half;
         if constexpr (std::is_same_v<T, float>)
@@ -226,9 +220,8 @@ inline bool quat_axis_angle_kernel(const T* x, const T* y, const T* z, const T* 
                                                                        cw[e] * cw[e]);
         const bool r = quat_axis_rejected(D(x[e]), D(y[e]), D(z[e]), D(w[e]));
         angle[e] = mark_rejected(r, static_cast<T>(D(2) * half));
-        rejected |= int(r);
-    }
-    return rejected != 0;
+        return r;
+    });
 }
 
 /// to_rotation_vector(Quat) of m ≤ angle_block elements given as component arrays, in double for
@@ -241,16 +234,13 @@ inline bool quat_rotation_vector_kernel(const T* x, const T* y, const T* z, cons
                                         std::size_t m, T* rx, T* ry, T* rz) {
     using D = double;
     alignas(64) D s[angle_block];
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < m; ++e) {
+    detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
         const D sg = canonical_sign(D(w[e]));
         const D vx = D(x[e]) * sg, vy = D(y[e]) * sg, vz = D(z[e]) * sg;
         s[e] = vx * vx + vy * vy + vz * vz;
-    }
+    });
     square_roots_in_place(s, m); // |v| (0 for v = 0)
-    int rejected = 0;
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < m; ++e) {
+    return detail::any_index<int>(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
         const D sg = canonical_sign(D(w[e]));
         const D vx = D(x[e]) * sg, vy = D(y[e]) * sg, vz = D(z[e]) * sg, cw = D(w[e]) * sg;
         const bool zero = (x[e] == T(0)) & (y[e] == T(0)) & (z[e] == T(0));
@@ -260,9 +250,8 @@ inline bool quat_rotation_vector_kernel(const T* x, const T* y, const T* z, cons
         const bool r = quat_axis_rejected(D(x[e]), D(y[e]), D(z[e]), D(w[e]));
         rx[e] = static_cast<T>(mark_rejected(r, vx * f));
         ry[e] = static_cast<T>(vy * f), rz[e] = static_cast<T>(vz * f);
-        rejected |= int(r);
-    }
-    return rejected != 0;
+        return r;
+    });
 }
 
 /// The block loop of the AoS calls: for each block of up to angle_block elements in [begin, end),
@@ -312,13 +301,12 @@ inline void to_quat(std::type_identity_t<std::span<const AxisAngle<T>>> aa, std:
                             c[3][e] = pa[i].angle;
                         },
                         [](Block* c, Block* o, std::size_t m) {
-                            int rejected = 0;
-                            ORIENT_BATCH_INDEPENDENT
-                            for (std::size_t e = 0; e < m; ++e)
-                                rejected |= int(detail::axis_angle_quat_element(
-                                    c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e], o[2][e],
-                                    o[3][e]));
-                            return rejected != 0;
+                            return detail::any_index<int>(
+                                m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
+                                    return detail::axis_angle_quat_element(
+                                        c[0][e], c[1][e], c[2][e], c[3][e], o[0][e], o[1][e],
+                                        o[2][e], o[3][e]);
+                                });
                         },
                         [po](Block* o, std::size_t e, std::size_t i) {
                             po[i] = Quat<T>::from_xyzw(o[0][e], o[1][e], o[2][e], o[3][e]);

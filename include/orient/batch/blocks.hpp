@@ -19,6 +19,7 @@
 #include "../matrix.hpp"
 #include "../quaternion.hpp"
 #include "always_inline.hpp"
+#include "loop.hpp"
 #include "matrix_elements.hpp"
 
 #include <algorithm>
@@ -53,13 +54,15 @@ struct QuatBlock {
 
     /// Components of q[0, m) into the block (m ≤ aos_block).
     ORIENT_BATCH_ALWAYS_INLINE void load(const Quat<T>* q, std::size_t m) {
-        for (std::size_t e = 0; e < m; ++e)
+        for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
             x[e] = q[e].x, y[e] = q[e].y, z[e] = q[e].z, w[e] = q[e].w;
+        });
     }
     /// The block's first m quaternions into q[0, m).
     ORIENT_BATCH_ALWAYS_INLINE void store(Quat<T>* q, std::size_t m) const {
-        for (std::size_t e = 0; e < m; ++e)
+        for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
             q[e] = Quat<T>::from_xyzw(x[e], y[e], z[e], w[e]);
+        });
     }
 };
 

@@ -241,31 +241,28 @@ inline void euler_angles(const T* ym, const T* xm, const T* y0, const T* x0, con
         alignas(64) float r[3][B], r_lo[3][B], k[3][B];
         alignas(64) std::uint32_t signs[3][B];
         // Tait–Bryan: xm = |ab||cd| ≥ +0; proper: ym = 2|ab||cd| ≥ +0.
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t e = 0; e < m; ++e) {
+        detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
             od::atan2_float_two_point_reduce<Tait, !Tait>(ym[e], xm[e], r[0][e], r_lo[0][e],
                                                           k[0][e], signs[0][e]);
             od::atan2_float_two_point_reduce(y0[e], x0[e], r[1][e], r_lo[1][e], k[1][e],
                                              signs[1][e]);
             od::atan2_float_two_point_reduce(y2[e], x2[e], r[2][e], r_lo[2][e], k[2][e],
                                              signs[2][e]);
-        }
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t e = 0; e < m; ++e) {
+        });
+        detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
             middle[e] = od::atan2_float_two_point_finish(r[0][e], r_lo[0][e], k[0][e], signs[0][e]);
             t0[e] = canonical_angle(
                 od::atan2_float_two_point_finish(r[1][e], r_lo[1][e], k[1][e], signs[1][e]));
             t2[e] = canonical_angle(
                 od::atan2_float_two_point_finish(r[2][e], r_lo[2][e], k[2][e], signs[2][e]));
-        }
+        });
     } else {
         constexpr auto atan2_rounded = euler_atan2<T>;
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t e = 0; e < m; ++e) {
+        detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
             middle[e] = atan2_rounded(ym[e], xm[e]);
             t0[e] = canonical_angle(atan2_rounded(y0[e], x0[e]));
             t2[e] = canonical_angle(atan2_rounded(y2[e], x2[e]));
-        }
+        });
     }
 }
 
@@ -297,11 +294,10 @@ inline void euler_kernel(const T* qi, const T* qj, const T* qk, const T* qw, std
     for (std::size_t begin = 0; begin < n; begin += B) {
         const std::size_t m = std::min(B, n - begin);
         const T *bi = qi + begin, *bj = qj + begin, *bk = qk + begin, *bw = qw + begin;
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t e = 0; e < m; ++e)
-            rejected |=
-                int(euler_arguments<T, Tait, Intrinsic>(bi[e], bj[e], bk[e] * eps, bw[e], k2, flip,
-                                                        ym[e], xm[e], y0[e], x0[e], y2[e], x2[e]));
+        rejected |= int(detail::any_index<int>(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
+            return euler_arguments<T, Tait, Intrinsic>(bi[e], bj[e], bk[e] * eps, bw[e], k2, flip,
+                                                       ym[e], xm[e], y0[e], x0[e], y2[e], x2[e]);
+        }));
         // The middle angle's √(A·C) (or √(4·A·C)), in a pass of its own: on x86 the vector
         // square root instruction, which runs in the divider beside the other loops' arithmetic
         // (orient/batch/square_root.hpp: ZYX float, AVX2, 10.7 → 9.7 cycles per element).
@@ -429,15 +425,12 @@ inline bool euler_quat_kernel(const EulerQuatLayout& L, const T* e0, const T* e1
     T* o[3] = {ox, oy, oz};
     T *v0 = o[L.a], *v1 = o[L.b], *v2 = o[L.d];
     const T sigma = T(L.sigma);
-    int rejected = 0;
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t e = 0; e < n; ++e) {
+    return detail::any_index<int>(n, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
         euler_quat_element<T, Tait>(t0[e], e1[e], t2[e], sigma, v0[e], v1[e], v2[e], ow[e]);
         const bool r = euler_quat_rejected(e0[e], e1[e], e2[e], ow[e]);
         ow[e] = mark_rejected(r, ow[e]);
-        rejected |= int(r);
-    }
-    return rejected != 0;
+        return r;
+    });
 }
 
 template<class T>

@@ -87,12 +87,11 @@ interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const
                        const T* bz, const T* bw, const T* pt, const Element<T>& element,
                        std::size_t n, T* ox, T* oy, T* oz, T* ow) {
     if (pt) {
-        ORIENT_BATCH_INDEPENDENT
-        for (std::size_t i = 0; i < n; ++i) {
+        detail::for_each_index(n, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
             const Quat<T> q = Element<T>::at(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
                                              Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]), pt[i]);
             ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-        }
+        });
     } else {
         // The nlerp with one t in float: in AVX registers on AVX targets without AVX-512
         // (orient/batch/nlerp_lanes.hpp: its 1/√ by the vector square root and division).
@@ -107,12 +106,11 @@ interpolate_components(const T* ax, const T* ay, const T* az, const T* aw, const
             element.components_in_stages(ax, ay, az, aw, bx, by, bz, bw, n, ox, oy, oz, ow);
             return;
         } else {
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < n; ++i) {
+            detail::for_each_index(n, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 const Quat<T> q = element(Quat<T>::from_xyzw(ax[i], ay[i], az[i], aw[i]),
                                           Quat<T>::from_xyzw(bx[i], by[i], bz[i], bw[i]));
                 ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-            }
+            });
         }
     }
 }
@@ -208,13 +206,12 @@ inline void interpolate_aos(std::string_view call, std::span<const Quat<T>> a,
             } else if constexpr (!interpolate_in_blocks<Element> && flatten_each<T>) {
                 interpolate_each<T, Element>(fa, fb, ft, element, n, o);
             } else if (ft) {
-                ORIENT_BATCH_INDEPENDENT
-                for (std::size_t i = 0; i < n; ++i)
+                detail::for_each_index(n, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                     o[i] = Element<T>::at(fa[i], fb[i], ft[i]);
+                });
             } else {
-                ORIENT_BATCH_INDEPENDENT
-                for (std::size_t i = 0; i < n; ++i)
-                    o[i] = element(fa[i], fb[i]);
+                detail::for_each_index(
+                    n, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY { o[i] = element(fa[i], fb[i]); });
             }
         }),
         po);
@@ -376,18 +373,16 @@ struct SlerpFastKernel {
             const std::size_t m = n - begin < B ? n - begin : B;
             const T *pax = ax + begin, *pay = ay + begin, *paz = az + begin, *paw = aw + begin;
             const T *pbx = bx + begin, *pby = by + begin, *pbz = bz + begin, *pbw = bw + begin;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < m; ++i) {
+            detail::for_each_index(m, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 const Quat<T> a = Quat<T>::from_xyzw(pax[i], pay[i], paz[i], paw[i]);
                 const Quat<T> b = Quat<T>::from_xyzw(pbx[i], pby[i], pbz[i], pbw[i]);
                 const Midpoint mid = midpoint(a, b);
                 mx[i] = mid.m.x, my[i] = mid.m.y, mz[i] = mid.m.z, mw[i] = mid.m.w;
                 ys[i] = mid.y;
                 signs[i] = select(mid.flip, T(-1), T(1));
-            }
+            });
             T *rx = ox + begin, *ry = oy + begin, *rz = oz + begin, *rw = ow + begin;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < m; ++i) {
+            detail::for_each_index(m, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 const T p = wp.fused(ys[i]), q = wq.fused(ys[i]);
                 if constexpr (Half == HalfArc::first) {
                     rx[i] = multiply_add(pax[i], p, mx[i] * q);
@@ -402,7 +397,7 @@ struct SlerpFastKernel {
                     rz[i] = multiply_add(mz[i], p, pbz[i] * sq);
                     rw[i] = multiply_add(mw[i], p, pbw[i] * sq);
                 }
-            }
+            });
         }
     }
 };

@@ -1,11 +1,12 @@
 // orient/batch/loop.hpp: how orient's batch kernels loop: the vectorisation hint and the
 // execution policy (single thread, or the span split in chunks over a pool of worker threads).
 //
-// Every batch kernel is a plain loop over element indices with no branch in its body, so the
-// compiler vectorises it at -O2/-O3 (SSE2 on any x86-64, AVX2/AVX-512 with -march=native); the
-// library itself needs no particular -march and no OpenMP.
+// Every batch kernel is a loop over element indices with no branch in its body
+// (detail::for_each_index), so the compiler vectorises it at -O2 as at -O3 (SSE2 on any x86-64,
+// AVX2/AVX-512 with -march=native); the library itself needs no particular -march and no OpenMP.
 #pragma once
 
+#include "always_inline.hpp"
 #include "thread_pool.hpp"
 
 #include <algorithm>
@@ -32,6 +33,15 @@
 #define ORIENT_BATCH_DIAGNOSTICS_END
 #endif
 
+/// Placed before for_each_index's block loop: that loop is not unrolled (see there why).
+#if defined(__clang__)
+#define ORIENT_BATCH_NO_UNROLL _Pragma("clang loop unroll(disable)")
+#elif defined(__GNUC__)
+#define ORIENT_BATCH_NO_UNROLL _Pragma("GCC unroll 1")
+#else
+#define ORIENT_BATCH_NO_UNROLL
+#endif
+
 #if defined(__clang__)
 #define ORIENT_BATCH_INDEPENDENT _Pragma("clang loop vectorize(assume_safety)")
 #elif defined(__GNUC__)
@@ -40,9 +50,79 @@
 #define ORIENT_BATCH_INDEPENDENT
 #endif
 
+/// Placed after a kernel loop body's parameter list (`[&](std::size_t i) ORIENT_BATCH_LOOP_BODY
+/// {…}`): the lambda is inlined into for_each_index's loops, as a loop that calls it per element
+/// would not vectorise (GCC at -O2 leaves a lambda of some tens of operations out of line).
+#if defined(__GNUC__) || defined(__clang__)
+#define ORIENT_BATCH_LOOP_BODY __attribute__((always_inline))
+#else
+#define ORIENT_BATCH_LOOP_BODY
+#endif
+
 ORIENT_BATCH_DIAGNOSTICS_BEGIN
 
 namespace orient::batch {
+namespace detail {
+
+/// Indices per block of for_each_index: a multiple of the lane count of float and double in
+/// every x86 vector width up to 512 bits (and of NEON's).
+inline constexpr std::size_t index_block = 16;
+
+/// body(i) for every i in [0, n), in order, as the loops of a batch kernel: blocks of
+/// index_block indices, each a loop of that constant trip count, then the n mod index_block
+/// others in one loop; both loops carry ORIENT_BATCH_INDEPENDENT (the kernels' precondition).
+/// Why the blocks: at -O2 GCC 12 vectorises with its "very cheap" cost model, which takes a loop
+/// only when the vector loop does all of its iterations, that is when the trip count is known to
+/// be a multiple of the lane count. A loop over n elements therefore stayed scalar at -O2 (CMake's
+/// RelWithDebInfo, Debian's default flags) while -O3 vectorised it. Measured on this project's
+/// machine (Zen 5), 2048 elements, x86-64-v3, GCC 12, cycles per element at -O2 before → after
+/// (-O3 in parentheses), float: matrix → quaternion 27.7 → 3.7 (3.6), quaternion → matrix
+/// 13.8 → 5.6 (2.8), normalize 10.1 → 2.0 (1.9), fast slerp 24.2 → 4.0 (4.0), quaternion →
+/// Euler 54.4 → 9.0 (8.1), product 2.2 → 1.2 (1.2); the rest in docs/speed.md. One loop to
+/// n − n mod index_block vectorised at -O2 only where GCC still knew the bound's low bits, and
+/// not for quaternion → matrix or the fast slerp. The block loop is not unrolled
+/// (ORIENT_BATCH_NO_UNROLL): at -O3 GCC unrolled the sixteen iterations of the short bodies (the
+/// copies into blocks, orient/batch/blocks.hpp) before vectorising and left them scalar
+/// (normalize 1.9 → 7.6). At -O3, and with clang (which vectorises either form at -O2), the
+/// blocks measured within a few percent of the plain loop. The last
+/// n mod index_block elements run scalar at -O2 and vectorised at -O3; the values are the same
+/// either way up to FMA contraction, as between the vector and scalar iterations of any loop.
+template<class Body>
+ORIENT_BATCH_ALWAYS_INLINE void for_each_index(std::size_t n, const Body& body) {
+    std::size_t i = 0;
+    for (; n - i >= index_block; i += index_block) {
+        ORIENT_BATCH_INDEPENDENT
+        ORIENT_BATCH_NO_UNROLL
+        for (std::size_t k = 0; k < index_block; ++k)
+            body(i + k);
+    }
+    ORIENT_BATCH_INDEPENDENT
+    for (; i < n; ++i)
+        body(i);
+}
+
+/// for_each_index for a body that returns a flag (a bool, or an integer 0 or 1 of type Flag):
+/// whether any call returned a non-zero one. One loop to n − n mod index_block and one for the
+/// rest, not blocks: in blocks the vector loop folds its or-ed flags into one scalar at the end
+/// of every block (measured 12–18 % slower at -O3 for normalize). At -O2 GCC vectorises this
+/// first loop where it knows the bound's low bits are zero (the normalize, Euler and axis-angle
+/// kernels). Flag: an integer type of the kernel's element width where the flag is computed in
+/// vector lanes (FlagOf in orient/batch/normalize.hpp), so that the flags take the lanes of the
+/// other values.
+template<class Flag, class Body>
+ORIENT_BATCH_ALWAYS_INLINE bool any_index(std::size_t n, const Body& body) {
+    const std::size_t full = n & ~(index_block - 1);
+    Flag any = 0;
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t i = 0; i < full; ++i)
+        any |= Flag(body(i));
+    ORIENT_BATCH_INDEPENDENT
+    for (std::size_t i = full; i < n; ++i)
+        any |= Flag(body(i));
+    return any != 0;
+}
+
+} // namespace detail
 
 /// How the memory-bound batch kernels (products, rotations, quaternion ⇄ matrix, normalize,
 /// nlerp and slerp) write their output arrays (orient/batch/streaming_stores.hpp). The values

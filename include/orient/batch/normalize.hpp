@@ -72,14 +72,13 @@ template<Scalar T>
 ORIENT_BATCH_ALWAYS_INLINE bool normalize_components(const T* qx, const T* qy, const T* qz,
                                                      const T* qw, std::size_t n, const T lo,
                                                      const T hi, T* ox, T* oy, T* oz, T* ow) {
-    FlagOf<T> unsafe = 0;
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t i = 0; i < n; ++i) {
+    return detail::any_index<FlagOf<T>>(n, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
+        FlagOf<T> unsafe = 0;
         const Quat<T> r =
             normalize_fast(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]), lo, hi, unsafe);
         ox[i] = r.x, oy[i] = r.y, oz[i] = r.z, ow[i] = r.w;
-    }
-    return unsafe != 0;
+        return unsafe;
+    });
 }
 
 } // namespace detail

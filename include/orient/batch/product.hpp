@@ -37,9 +37,8 @@ inline void multiply(std::type_identity_t<std::span<const Quat<T>>> a,
         [=](std::size_t first, std::size_t m, Quat<T>* o) {
             const Quat<T>* fa = pa + first;
             const Quat<T>* fb = pb + first;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < m; ++i)
-                o[i] = fa[i] * fb[i];
+            detail::for_each_index(m, [&](std::size_t i)
+                                          ORIENT_BATCH_LOOP_BODY { o[i] = fa[i] * fb[i]; });
         },
         po);
 }
@@ -58,9 +57,8 @@ inline void multiply(const Quat<T>& a, std::type_identity_t<std::span<const Quat
         policy, b.size(), detail::cheap_elements_per_thread, stream,
         [=](std::size_t first, std::size_t m, Quat<T>* o) {
             const Quat<T>* fb = pb + first;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < m; ++i)
-                o[i] = qa * fb[i];
+            detail::for_each_index(m, [&](std::size_t i)
+                                          ORIENT_BATCH_LOOP_BODY { o[i] = qa * fb[i]; });
         },
         po);
 }
@@ -79,9 +77,8 @@ inline void multiply(std::type_identity_t<std::span<const Quat<T>>> a, const Qua
         policy, a.size(), detail::cheap_elements_per_thread, stream,
         [=](std::size_t first, std::size_t m, Quat<T>* o) {
             const Quat<T>* fa = pa + first;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < m; ++i)
-                o[i] = fa[i] * qb;
+            detail::for_each_index(m, [&](std::size_t i)
+                                          ORIENT_BATCH_LOOP_BODY { o[i] = fa[i] * qb; });
         },
         po);
 }
@@ -104,12 +101,11 @@ inline void multiply(std::type_identity_t<QuatSoA<const T>> a,
             // Inputs from element f, so that every array of the loop takes the same index.
             const T *fax = ax + f, *fay = ay + f, *faz = az + f, *faw = aw + f;
             const T *fbx = bx + f, *fby = by + f, *fbz = bz + f, *fbw = bw + f;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < m; ++i) {
+            detail::for_each_index(m, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 const Quat<T> p = Quat<T>::from_xyzw(fax[i], fay[i], faz[i], faw[i]) *
                                   Quat<T>::from_xyzw(fbx[i], fby[i], fbz[i], fbw[i]);
                 rx[i] = p.x, ry[i] = p.y, rz[i] = p.z, rw[i] = p.w;
-            }
+            });
         },
         ox, oy, oz, ow);
 }
@@ -128,11 +124,10 @@ inline void multiply(const Quat<T>& a, std::type_identity_t<QuatSoA<const T>> b,
         policy, b.size(), detail::cheap_elements_per_thread, stream,
         [=](std::size_t f, std::size_t m, T* rx, T* ry, T* rz, T* rw) {
             const T *fbx = bx + f, *fby = by + f, *fbz = bz + f, *fbw = bw + f;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < m; ++i) {
+            detail::for_each_index(m, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 const Quat<T> p = qa * Quat<T>::from_xyzw(fbx[i], fby[i], fbz[i], fbw[i]);
                 rx[i] = p.x, ry[i] = p.y, rz[i] = p.z, rw[i] = p.w;
-            }
+            });
         },
         ox, oy, oz, ow);
 }

@@ -68,13 +68,12 @@ ORIENT_BATCH_ALWAYS_INLINE void to_mat3_components(const T* qx, const T* qy, con
                                                    const std::array<T*, 9>& o) {
     T *o0 = o[0], *o1 = o[1], *o2 = o[2], *o3 = o[3], *o4 = o[4], *o5 = o[5], *o6 = o[6],
       *o7 = o[7], *o8 = o[8];
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t i = 0; i < n; ++i) {
+    detail::for_each_index(n, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
         const Mat3<T> m = quat_to_matrix(Quat<T>::from_xyzw(qx[i], qy[i], qz[i], qw[i]));
         o0[i] = m(0, 0), o1[i] = m(0, 1), o2[i] = m(0, 2);
         o3[i] = m(1, 0), o4[i] = m(1, 1), o5[i] = m(1, 2);
         o6[i] = m(2, 0), o7[i] = m(2, 1), o8[i] = m(2, 2);
-    }
+    });
 }
 
 /// to_quat of the matrices with elements a[3r + c][i], i in [0, n), into (ox, oy, oz | ow).
@@ -83,12 +82,11 @@ ORIENT_BATCH_ALWAYS_INLINE void to_quat_components(const std::array<const T*, 9>
                                                    T* ox, T* oy, T* oz, T* ow) {
     const T *a0 = a[0], *a1 = a[1], *a2 = a[2], *a3 = a[3], *a4 = a[4], *a5 = a[5], *a6 = a[6],
             *a7 = a[7], *a8 = a[8];
-    ORIENT_BATCH_INDEPENDENT
-    for (std::size_t i = 0; i < n; ++i) {
+    detail::for_each_index(n, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
         const Quat<T> q =
             matrix_to_quat(a0[i], a1[i], a2[i], a3[i], a4[i], a5[i], a6[i], a7[i], a8[i]);
         ox[i] = q.x, oy[i] = q.y, oz[i] = q.z, ow[i] = q.w;
-    }
+    });
 }
 
 } // namespace detail

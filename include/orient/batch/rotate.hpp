@@ -36,9 +36,8 @@ inline void rotate(const Quat<T>& q, std::type_identity_t<std::span<const Vec3<T
         policy, v.size(), detail::cheap_elements_per_thread, stream,
         [=](std::size_t first, std::size_t count, Vec3<T>* o) {
             const Vec3<T>* fv = pv + first;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < count; ++i)
-                o[i] = m * fv[i];
+            detail::for_each_index(count,
+                                   [&](std::size_t i) ORIENT_BATCH_LOOP_BODY { o[i] = m * fv[i]; });
         },
         po);
 }
@@ -60,9 +59,9 @@ inline void rotate(std::type_identity_t<std::span<const Quat<T>>> q,
         [=](std::size_t first, std::size_t count, Vec3<T>* o) {
             const Quat<T>* fq = pq + first;
             const Vec3<T>* fv = pv + first;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < count; ++i)
+            detail::for_each_index(count, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 o[i] = orient::rotate(fq[i], fv[i]);
+            });
         },
         po);
 }
@@ -82,11 +81,10 @@ inline void rotate(const Quat<T>& q, std::type_identity_t<Vec3SoA<const T>> v,
         [=](std::size_t f, std::size_t count, T* rx, T* ry, T* rz) {
             // Inputs from element f, so that every array of the loop takes the same index.
             const T *fvx = vx + f, *fvy = vy + f, *fvz = vz + f;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < count; ++i) {
+            detail::for_each_index(count, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 const Vec3<T> r = m * Vec3<T>{fvx[i], fvy[i], fvz[i]};
                 rx[i] = r.x, ry[i] = r.y, rz[i] = r.z;
-            }
+            });
         },
         ox, oy, oz);
 }
@@ -108,12 +106,11 @@ inline void rotate(std::type_identity_t<QuatSoA<const T>> q,
         [=](std::size_t f, std::size_t count, T* rx, T* ry, T* rz) {
             const T *fqx = qx + f, *fqy = qy + f, *fqz = qz + f, *fqw = qw + f;
             const T *fvx = vx + f, *fvy = vy + f, *fvz = vz + f;
-            ORIENT_BATCH_INDEPENDENT
-            for (std::size_t i = 0; i < count; ++i) {
+            detail::for_each_index(count, [&](std::size_t i) ORIENT_BATCH_LOOP_BODY {
                 const Vec3<T> r = orient::rotate(Quat<T>::from_xyzw(fqx[i], fqy[i], fqz[i], fqw[i]),
                                                  Vec3<T>{fvx[i], fvy[i], fvz[i]});
                 rx[i] = r.x, ry[i] = r.y, rz[i] = r.z;
-            }
+            });
         },
         ox, oy, oz);
 }

@@ -169,9 +169,14 @@ struct StreamingBuffer {
 };
 
 /// One chunk [begin, end) of run_writing's streamed form (see there): out of line, so that the
-/// ordinary form, which the small and in-cache calls take, compiles as it would alone.
+/// ordinary form, which the small and in-cache calls take, compiles as it would alone; flattened
+/// (every call in it inlined), so that the kernel is inlined into the loop over the sub-blocks:
+/// with the kernels' two loops (orient/batch/loop.hpp, for_each_index) GCC called it out of line
+/// once per sub-block, and the array-of-structures nlerp at N = 4,000,000 took 9.5–10.4 ms
+/// against 6.2–6.5 (flattened 5.6–5.8; fast slerp 8.4 → 7.4, normalize 4.2 → 4.0; float, -O3,
+/// -march=native).
 template<class Kernel, class... Out>
-[[gnu::noinline]] void run_streamed_chunk(std::size_t begin, std::size_t end, const Kernel& kernel,
+[[gnu::noinline, gnu::flatten]] void run_streamed_chunk(std::size_t begin, std::size_t end, const Kernel& kernel,
                                           Out*... out) {
     constexpr std::size_t block = streaming_block<Out...>;
     std::tuple<StreamingBuffer<Out, block>...> buffers;

@@ -12,3 +12,15 @@
 #else
 #define ORIENT_BATCH_ALWAYS_INLINE inline
 #endif
+
+/// Placed before a loop of a few constant iterations over SIMD registers (the matrix element
+/// groups of orient/batch/matrix_elements.hpp): unrolled completely at -O2 as at -O3. At -O2 GCC
+/// kept such loops, with their arrays of vectors in memory: the array-of-structures quaternion →
+/// matrix took 2.6× its -O3 time.
+#if defined(__clang__)
+#define ORIENT_BATCH_UNROLLED _Pragma("unroll")
+#elif defined(__GNUC__)
+#define ORIENT_BATCH_UNROLLED _Pragma("GCC unroll 16")
+#else
+#define ORIENT_BATCH_UNROLLED
+#endif

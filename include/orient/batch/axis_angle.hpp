@@ -266,11 +266,9 @@ inline void angle_blocks(std::size_t begin, std::size_t end, Load load, Kernel k
     alignas(64) T in[In][B], out[Out][B];
     for (std::size_t b = begin; b < end; b += B) {
         const std::size_t m = std::min(B, end - b);
-        for (std::size_t e = 0; e < m; ++e)
-            load(in, e, b + e);
+        for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY { load(in, e, b + e); });
         const bool rejected = call_kernel<T>(kernel, in, out, m);
-        for (std::size_t e = 0; e < m; ++e)
-            store(out, e, b + e);
+        for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY { store(out, e, b + e); });
         if (rejected)
             for (std::size_t e = 0; e < m; ++e)
                 fix(out, e, b + e);

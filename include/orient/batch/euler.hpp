@@ -476,8 +476,9 @@ inline void to_euler(std::type_identity_t<std::span<const Quat<T>>> q, const Eul
                         }
                         detail::call_kernel<T>(detail::EulerKernel<T>{L, k}, c[0], c[1], c[2], c[3],
                                                m, o[0], o[1], o[2], pl ? pl + b : nullptr);
-                        for (std::size_t e = 0; e < m; ++e)
+                        detail::for_each_index(m, [&](std::size_t e) ORIENT_BATCH_LOOP_BODY {
                             po[b + e] = {o[0][e], o[1][e], o[2][e]};
+                        });
                     }
                     return;
                 }

@@ -158,6 +158,7 @@ ORIENT_BATCH_ALWAYS_INLINE std::size_t load_matrix_elements(const Mat3<T>* a, st
         for (; e + g <= n; e += g, p += 9 * g) {
 #if defined(__AVX__)
             if constexpr (std::is_same_v<T, float>) {
+                ORIENT_BATCH_UNROLLED
                 for (int r = 0; r < 3; ++r) {
                     const float* q = p + 3 * r;
                     const __m256 v0 = load_row_pair(q, q + 36), v1 = load_row_pair(q + 9, q + 45),
@@ -175,6 +176,7 @@ ORIENT_BATCH_ALWAYS_INLINE std::size_t load_matrix_elements(const Mat3<T>* a, st
             }
 #elif defined(__SSE2__)
             if constexpr (std::is_same_v<T, float>) {
+                ORIENT_BATCH_UNROLLED
                 for (int r = 0; r < 3; ++r) {
                     const float* q = p + 3 * r;
                     const __m128 v3 = r < 2 ? _mm_loadu_ps(q + 27) : load_last_row(q + 27);
@@ -189,6 +191,7 @@ ORIENT_BATCH_ALWAYS_INLINE std::size_t load_matrix_elements(const Mat3<T>* a, st
 #endif
 #if defined(__AVX2__)
             if constexpr (std::is_same_v<T, double>) {
+                ORIENT_BATCH_UNROLLED
                 for (int r = 0; r < 3; ++r) {
                     const double* q = p + 3 * r;
                     const __m256d v3 = r < 2 ? _mm256_loadu_pd(q + 27) : load_last_row(q + 27);
@@ -223,14 +226,17 @@ ORIENT_BATCH_ALWAYS_INLINE std::size_t store_matrix_elements(const T* const* m, 
 #if defined(__AVX__)
             if constexpr (std::is_same_v<T, float>) {
                 __m256 v[3][4];
+                ORIENT_BATCH_UNROLLED
                 for (int r = 0; r < 3; ++r)
                     elements_to_rows(_mm256_load_ps(m[3 * r] + e), _mm256_load_ps(m[3 * r + 1] + e),
                                      _mm256_load_ps(m[3 * r + 2] + e), v[r][0], v[r][1], v[r][2],
                                      v[r][3]);
                 // Matrix j (j < 4: low halves of v[·][j]; j ≥ 4: high halves of v[·][j − 4]), rows
                 // in order: ascending addresses.
+                ORIENT_BATCH_UNROLLED
                 for (int j = 0; j < 8; ++j) {
                     float* q = p + 9 * j;
+                    ORIENT_BATCH_UNROLLED
                     for (int r = 0; r < 3; ++r) {
                         const __m128 row = j < 4 ? _mm256_castps256_ps128(v[r][j])
                                                  : _mm256_extractf128_ps(v[r][j - 4], 1);
@@ -244,33 +250,39 @@ ORIENT_BATCH_ALWAYS_INLINE std::size_t store_matrix_elements(const T* const* m, 
 #elif defined(__SSE2__)
             if constexpr (std::is_same_v<T, float>) {
                 __m128 v[3][4];
+                ORIENT_BATCH_UNROLLED
                 for (int r = 0; r < 3; ++r)
                     elements_to_rows(_mm_load_ps(m[3 * r] + e), _mm_load_ps(m[3 * r + 1] + e),
                                      _mm_load_ps(m[3 * r + 2] + e), v[r][0], v[r][1], v[r][2],
                                      v[r][3]);
+                ORIENT_BATCH_UNROLLED
                 for (int j = 0; j < 4; ++j)
-                    for (int r = 0; r < 3; ++r) {
-                        if (j == 3 && r == 2)
-                            store_last_row(p + 9 * j + 6, v[r][j]);
-                        else
-                            _mm_storeu_ps(p + 9 * j + 3 * r, v[r][j]);
-                    }
+                    ORIENT_BATCH_UNROLLED
+                for (int r = 0; r < 3; ++r) {
+                    if (j == 3 && r == 2)
+                        store_last_row(p + 9 * j + 6, v[r][j]);
+                    else
+                        _mm_storeu_ps(p + 9 * j + 3 * r, v[r][j]);
+                }
             }
 #endif
 #if defined(__AVX2__)
             if constexpr (std::is_same_v<T, double>) {
                 __m256d v[3][4];
+                ORIENT_BATCH_UNROLLED
                 for (int r = 0; r < 3; ++r)
                     elements_to_rows(_mm256_load_pd(m[3 * r] + e), _mm256_load_pd(m[3 * r + 1] + e),
                                      _mm256_load_pd(m[3 * r + 2] + e), v[r][0], v[r][1], v[r][2],
                                      v[r][3]);
+                ORIENT_BATCH_UNROLLED
                 for (int j = 0; j < 4; ++j)
-                    for (int r = 0; r < 3; ++r) {
-                        if (j == 3 && r == 2)
-                            store_last_row(p + 9 * j + 6, v[r][j]);
-                        else
-                            _mm256_storeu_pd(p + 9 * j + 3 * r, v[r][j]);
-                    }
+                    ORIENT_BATCH_UNROLLED
+                for (int r = 0; r < 3; ++r) {
+                    if (j == 3 && r == 2)
+                        store_last_row(p + 9 * j + 6, v[r][j]);
+                    else
+                        _mm256_storeu_pd(p + 9 * j + 3 * r, v[r][j]);
+                }
             }
 #endif
         }

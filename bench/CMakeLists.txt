@@ -46,12 +46,13 @@ if(ORIENT_BUILD_TESTS)
         "--benchmark_filter=^(quat_product|rotate_vec3|mat3_to_quat|nlerp|quat_to_euler_zxz)/(orient|orient_soa|orient_soa_mt2)/float/65536$")
     set_tests_properties(speed_smoke PROPERTIES TIMEOUT 300)
     # scripts/bench_table.py on a moment's run of a few rows (the scalar loops and the batch
-    # kernels at N = 64, 256 and 65,536 and the clock): the table and its goals summary print.
+    # kernels at N = 64, 256 and 65,536 and the clock): the table and its goals summary print, and
+    # the -O2 table (given the same file as the -O2 run, so every ratio is 1.00).
     find_package(Python3 COMPONENTS Interpreter)
     if(Python3_Interpreter_FOUND)
         set(table_json "${CMAKE_CURRENT_BINARY_DIR}/speed_table_smoke.json")
         add_test(NAME speed_table_smoke COMMAND bash -c
-            "set -eo pipefail; \"$1\" --benchmark_min_time=0.001 --benchmark_out=\"$2\" --benchmark_out_format=json \"--benchmark_filter=^(quat_product|nlerp)/(orient|eigen|glm|orient_batch|orient_soa|orient_soa_mt2)/float/(64|256|65536)$|^clock_add_chain/\" >/dev/null; \"$3\" \"$4\" \"$2\" >\"$2.txt\"; grep -q '^| nlerp, float batch, in L1, ' \"$2.txt\""
+            "set -eo pipefail; \"$1\" --benchmark_min_time=0.001 --benchmark_out=\"$2\" --benchmark_out_format=json \"--benchmark_filter=^(quat_product|nlerp)/(orient|eigen|glm|orient_batch|orient_soa|orient_soa_mt2)/float/(64|256|65536)$|^clock_add_chain/\" >/dev/null; \"$3\" \"$4\" \"$2\" --o2 \"$2\" >\"$2.txt\"; grep -q '^| nlerp, float batch, in L1, ' \"$2.txt\"; grep -q '^| nlerp | float | soa | .* | 1.00 |$' \"$2.txt\""
             bash $<TARGET_FILE:speed> ${table_json} ${Python3_EXECUTABLE}
             ${PROJECT_SOURCE_DIR}/scripts/bench_table.py)
         set_tests_properties(speed_table_smoke PROPERTIES TIMEOUT 300)

@@ -6,7 +6,8 @@
 # build-bench-speed (with -march=native: ORIENT_BENCH_NATIVE=ON, unless NATIVE=0 is set), builds
 # `speed`, runs it with JSON output (kept in build-bench-speed/speed.json) and prints the table;
 # on an AVX-512 machine also an x86-64-v3 (AVX2) build of the float batch kernels' compute-limit
-# benchmarks (build-bench-speed-avx2, see below).
+# benchmarks (build-bench-speed-avx2, see below), and a build at -O2 of the batch kernels at
+# N = 65536 (build-bench-speed-o2, see below; O2=0 skips it).
 # Run it on an idle machine: every other process shows up in the numbers.
 # Installs the Debian packages it needs when they are missing (as root).
 # Usage: scripts/bench.sh [Google Benchmark options], default
@@ -51,4 +52,21 @@ if [[ $native == 1 && $(uname -m) == x86_64 ]] && grep -qw avx512f /proc/cpuinfo
         --benchmark_filter='(/orient_(batch|soa)/float/(64|256)$)|^clock_add_chain/' \
         --benchmark_out="${avx2_json[0]}" --benchmark_out_format=json >/dev/null
 fi
-python3 "$root/scripts/bench_table.py" "$json" "${avx2_json[@]}"
+# The batch kernels at N = 65536 also from a build at -O2 (CMake's RelWithDebInfo, the first
+# build's -march), where GCC vectorises with its "very cheap" cost model: the last table compares
+# them with the -O3 build (orient/batch/loop.hpp, for_each_index). Set O2=0 to skip it.
+o2_args=()
+if [[ ${O2:-1} == 1 ]]; then
+    o2="$root/build-bench-speed-o2"
+    [[ $native == 1 ]] || o2="$root/build-bench-speed-generic-o2"
+    cmake -S "$root" -B "$o2" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DORIENT_BUILD_BENCH=ON \
+        -DORIENT_BENCH_NATIVE=$([[ $native == 1 ]] && echo ON || echo OFF) \
+        -DORIENT_BUILD_TESTS=OFF -DORIENT_BUILD_EXAMPLES=OFF >/dev/null
+    cmake --build "$o2" --target speed -j 2 >/dev/null
+    rest=()
+    for a in "${args[@]}"; do [[ $a == --benchmark_filter=* ]] || rest+=("$a"); done
+    o2_args=(--o2 "$o2/speed.json")
+    "$o2/bench/speed" "${rest[@]}" --benchmark_filter='/orient_(batch|soa)/(float|double)/65536$' \
+        --benchmark_out="$o2/speed.json" --benchmark_out_format=json >/dev/null
+fi
+python3 "$root/scripts/bench_table.py" "$json" "${avx2_json[@]}" "${o2_args[@]}"

@@ -27,7 +27,11 @@ With a second JSON file (scripts/bench.sh on an AVX-512 machine: the float batch
 N = 64 and 256 and the clock, from a build for x86-64-v3, i.e. AVX2 and FMA), the batch table also
 prints those kernels' cycles per element from N = 64 to 256 in that build, and the compute-limit
 goals, which issue 5 states for AVX2, are judged on them (on the first file's otherwise).
-Usage: bench_table.py speed.json [speed-avx2.json]
+With --o2 FILE (scripts/bench.sh: the batch kernels at N = 65536 from a build at -O2, CMake's
+RelWithDebInfo, with the first build's -march), a last table prints each batch kernel's time per
+element at -O2 beside the first file's (-O3, CMake's Release) and their ratio: how fast the batch
+calls run for users whose builds take -O2.
+Usage: bench_table.py speed.json [speed-avx2.json] [--o2 speed-o2.json]
 """
 import json
 import sys
@@ -109,7 +113,7 @@ def marginal_cycles(per, ghz, op, scalar):
     return min(marginal) if marginal else None
 
 
-def main(path, avx2_path=None):
+def main(path, avx2_path=None, o2_path=None):
     context, best = load(path)
     per, ghz = per_element(best)
     avx2, avx2_ghz = per_element(load(avx2_path)[1]) if avx2_path else ({}, None)
@@ -238,9 +242,37 @@ def main(path, avx2_path=None):
     print("|---|---|---|")
     for _, goal, measured, met in sorted(goals, key=lambda g: g[0]):
         print(f"| {goal} | {measured} | {'met' if met else '**not met**'} |")
+    if o2_path:
+        print_o2(per, per_element(load(o2_path)[1])[0], ops, fmt)
+
+
+def print_o2(per, o2, ops, fmt):
+    """The batch kernels at N = 65536 built at -O2 against the main (-O3) build, per layout."""
+    print()
+    print("Batch kernels built at -O2 (CMake's RelWithDebInfo) against -O3 (Release), N = 65536")
+    print()
+    print("| op | scalar | layout | ns/elem at -O2 | ns/elem at -O3 | -O2 / -O3 |")
+    print("|---|---|---|---|---|---|")
+    for op, scalar, n in ops:
+        if n != 65536:
+            continue
+        for lib in ("orient_batch", "orient_soa"):
+            a, b = o2.get((op, lib, scalar, n)), per.get((op, lib, scalar, n))
+            if a is None or b is None:
+                continue
+            print(f"| {op} | {scalar} | {lib.replace('orient_', '')} | {fmt(a[0])} | "
+                  f"{fmt(b[0])} | {fmt(a[0] / b[0])} |")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 3):
+    argv = sys.argv[1:]
+    o2_file = None
+    if "--o2" in argv:
+        k = argv.index("--o2")
+        if k + 1 >= len(argv):
+            sys.exit(__doc__)
+        o2_file = argv[k + 1]
+        del argv[k:k + 2]
+    if len(argv) not in (1, 2):
         sys.exit(__doc__)
-    main(*sys.argv[1:])
+    main(argv[0], argv[1] if len(argv) == 2 else None, o2_file)

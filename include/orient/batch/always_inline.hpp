@@ -1,5 +1,6 @@
 // orient/batch/always_inline.hpp: ORIENT_BATCH_ALWAYS_INLINE, for the small functions a batch
-// kernel's loop body is made of.
+// kernel's loop body is made of, and ORIENT_BATCH_UNROLLED, for its small loops over SIMD
+// registers.
 //
 // A kernel vectorises only when everything its loop calls is inlined into it. GCC stops inlining
 // once a translation unit has grown by --param inline-unit-growth, so in a large file (a program

@@ -75,16 +75,18 @@ inline constexpr std::size_t index_block = 16;
 /// only when the vector loop does all of its iterations, that is when the trip count is known to
 /// be a multiple of the lane count. A loop over n elements therefore stayed scalar at -O2 (CMake's
 /// RelWithDebInfo, Debian's default flags) while -O3 vectorised it. Measured on this project's
-/// machine (Zen 5), 2048 elements, x86-64-v3, GCC 12, cycles per element at -O2 before → after
-/// (-O3 in parentheses), float: matrix → quaternion 27.7 → 3.7 (3.6), quaternion → matrix
-/// 13.8 → 5.6 (2.8), normalize 10.1 → 2.0 (1.9), fast slerp 24.2 → 4.0 (4.0), quaternion →
-/// Euler 54.4 → 9.0 (8.1), product 2.2 → 1.2 (1.2); the rest in docs/speed.md. One loop to
+/// machine (Zen 5), array-of-structures calls on 2048 elements, x86-64-v3, GCC 12, TSC ticks
+/// (2.1 GHz) per element at -O2 before → after (-O3 in parentheses), float: matrix →
+/// quaternion 27.7 → 3.6 (3.6), quaternion → matrix 13.8 → 2.7 (2.7), normalize 10.1 → 2.0
+/// (1.9), fast slerp 24.0 → 4.2 (4.0), quaternion → Euler 53.8 → 8.2 (8.2), product 2.1 → 1.2
+/// (1.2); the rest in docs/speed.md. One loop to
 /// n − n mod index_block vectorised at -O2 only where GCC still knew the bound's low bits, and
 /// not for quaternion → matrix or the fast slerp. The block loop is not unrolled
 /// (ORIENT_BATCH_NO_UNROLL): at -O3 GCC unrolled the sixteen iterations of the short bodies (the
 /// copies into blocks, orient/batch/blocks.hpp) before vectorising and left them scalar
 /// (normalize 1.9 → 7.6). At -O3, and with clang (which vectorises either form at -O2), the
-/// blocks measured within a few percent of the plain loop. The last
+/// blocks measured within a few percent of the plain loop, but for the structure-of-arrays
+/// matrix → quaternion at N = 4,000,000 (15–25 % slower; docs/speed.md). The last
 /// n mod index_block elements run scalar at -O2 and vectorised at -O3; the values are the same
 /// either way up to FMA contraction, as between the vector and scalar iterations of any loop.
 template<class Body>

@@ -176,8 +176,8 @@ struct StreamingBuffer {
 /// against 6.2–6.5 (flattened 5.6–5.8; fast slerp 8.4 → 7.4, normalize 4.2 → 4.0; float, -O3,
 /// -march=native).
 template<class Kernel, class... Out>
-[[gnu::noinline, gnu::flatten]] void run_streamed_chunk(std::size_t begin, std::size_t end, const Kernel& kernel,
-                                          Out*... out) {
+[[gnu::noinline, gnu::flatten]] void run_streamed_chunk(std::size_t begin, std::size_t end,
+                                                        const Kernel& kernel, Out*... out) {
     constexpr std::size_t block = streaming_block<Out...>;
     std::tuple<StreamingBuffer<Out, block>...> buffers;
     for (std::size_t first = begin; first < end; first += block) {

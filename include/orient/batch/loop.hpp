@@ -80,8 +80,8 @@ inline constexpr std::size_t index_block = 16;
 /// quaternion 27.7 → 3.6 (3.6), quaternion → matrix 13.8 → 2.7 (2.7), normalize 10.1 → 2.0
 /// (1.9), fast slerp 24.0 → 4.2 (4.0), quaternion → Euler 53.8 → 8.2 (8.2), product 2.1 → 1.2
 /// (1.2); the rest in docs/speed.md. One loop to
-/// n − n mod index_block vectorised at -O2 only where GCC still knew the bound's low bits, and
-/// not for quaternion → matrix or the fast slerp. The block loop is not unrolled
+/// n − n mod index_block vectorised at -O2 only where GCC still knew the bound's low bits: not
+/// in the fast slerp (11.2 against 4.0) nor in the AVX-512 nlerp. The block loop is not unrolled
 /// (ORIENT_BATCH_NO_UNROLL): at -O3 GCC unrolled the sixteen iterations of the short bodies (the
 /// copies into blocks, orient/batch/blocks.hpp) before vectorising and left them scalar
 /// (normalize 1.9 → 7.6). At -O3, and with clang (which vectorises either form at -O2), the
